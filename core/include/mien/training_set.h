@@ -1,0 +1,79 @@
+#pragma once
+// Training sets: subjects, each a neutral annotation and expressive annotations
+// labelled with an emotion vector; plus "derived" samples given directly as normalized
+// displacements (how the bundled default set carries numbers measured from, or
+// authored against, real faces without shipping anyone's photo).
+//
+// File (JSON, paths relative to the file):
+// {
+//   "format": "mien-trainingset", "version": 1,
+//   "emotions": ["happy","sad","angry","fear","surprised","disgusted"],
+//   "schema": "fcp30",
+//   "description": "...", "provenance": "...",
+//   "subjects": [
+//     { "id": "anna", "neutral": "anna/neutral.json",        // or an inline annotation
+//       "expressive": [ { "annotation": "anna/happy.json", "emotion": [1,0,0,0,0,0] } ] }
+//   ],
+//   "samples": [
+//     { "emotion": [0.6,0,0,0,0,0], "displacement": [60 numbers, normalized units],
+//       "origin": "measured" | "authored", "note": "how it was made" }
+//   ]
+// }
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mien/annotation.h"
+#include "mien/types.h"
+
+namespace mien {
+
+struct ExpressiveEntry {
+  std::filesystem::path annotation_path;  ///< as written (relative to the set file); may be empty when inline
+  Annotation annotation;
+  EmotionVector emotion{};
+  bool labelled = false;  ///< false until the user set an emotion vector
+};
+
+struct Subject {
+  std::string id;
+  std::filesystem::path neutral_path;
+  Annotation neutral;
+  std::vector<ExpressiveEntry> expressive;
+};
+
+struct DerivedSample {
+  EmotionVector emotion{};
+  std::vector<double> displacement;  ///< 2 * schema size, normalized units, expressive - neutral
+  std::string origin;                ///< "measured" or "authored"
+  std::string note;
+};
+
+/// One (input, output) pair for model training.
+struct TrainingSample {
+  EmotionVector emotion{};
+  std::vector<double> displacement;  ///< normalized units (not standardized)
+  std::string source;                ///< e.g. "anna/happy.json" or "samples[3] (authored)"
+};
+
+struct TrainingSet {
+  std::string description;
+  std::string provenance;
+  std::vector<Subject> subjects;
+  std::vector<DerivedSample> samples;
+
+  /// Every complete, labelled expressive annotation (against its subject's neutral)
+  /// and every derived sample, as displacements. DataError naming the entry when a
+  /// used annotation is incomplete or its face frame is degenerate.
+  std::vector<TrainingSample> training_samples(const Schema& schema = Schema::fcp30()) const;
+};
+
+/// FileError naming the file (and the JSON pointer of the bad entry) on any problem.
+TrainingSet read_training_set(const std::filesystem::path& path, const Schema& schema = Schema::fcp30());
+/// Atomic. Annotations referenced by path are written beside the set when `write_annotations`.
+void write_training_set(const std::filesystem::path& path, const TrainingSet& set,
+                        bool write_annotations = true);
+
+}  // namespace mien

@@ -1,0 +1,39 @@
+# Test suites. Labels say what a test needs:
+#   core  pure C++ (no GL, no display)     gl   an OSMesa context (no display)
+#   cli   the mien executable end to end   gui  Xvfb + xdotool
+# Tests that read ../shared/data print "SKIPPED: <reason>" and are reported as skipped
+# by CTest when it is absent (a user's fresh clone has no ../shared).
+find_package(doctest REQUIRED)
+include(doctest)
+
+set(MIEN_TEST_DEFINES
+  MIEN_TEST_SHARED_DATA="${MIEN_SHARED_DATA_DIR}"
+  MIEN_TEST_ASSETS="${MIEN_ASSET_DIR}"
+  MIEN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_library(mien_test_main STATIC test_main.cpp)
+target_link_libraries(mien_test_main PUBLIC doctest::doctest)
+
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(mien_core_tests ${CORE_TEST_SOURCES})
+target_include_directories(mien_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mien_core_tests PRIVATE mien_core mien_test_main mien_warnings)
+target_compile_definitions(mien_core_tests PRIVATE ${MIEN_TEST_DEFINES})
+doctest_discover_tests(mien_core_tests TEST_PREFIX "core: "
+  PROPERTIES LABELS core SKIP_REGULAR_EXPRESSION "SKIPPED:"
+  ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR}")
+
+if(MIEN_BUILD_APP)
+  file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+  if(GL_TEST_SOURCES)
+    add_executable(mien_gl_tests ${GL_TEST_SOURCES})
+    target_include_directories(mien_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(mien_gl_tests PRIVATE mien_gl mien_core mien_test_main mien_warnings)
+    target_compile_definitions(mien_gl_tests PRIVATE ${MIEN_TEST_DEFINES})
+    doctest_discover_tests(mien_gl_tests TEST_PREFIX "gl: "
+      PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
+      ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
+  endif()
+  add_subdirectory(cli)
+  add_subdirectory(gui)
+endif()

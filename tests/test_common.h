@@ -1,0 +1,44 @@
+#pragma once
+// Helpers shared by the test suites.
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <cstdlib>
+#include <unistd.h>
+#include <string>
+
+#include <doctest/doctest.h>
+
+namespace mien::test {
+
+/// ../shared/data when present (MIEN_SHARED_DATA overrides), else nullopt.
+inline std::optional<std::filesystem::path> shared_data() {
+  std::filesystem::path p = MIEN_TEST_SHARED_DATA;
+  if (const char* env = std::getenv("MIEN_SHARED_DATA")) p = env;
+  if (std::filesystem::is_directory(p / "london")) return p;
+  return std::nullopt;
+}
+
+inline std::filesystem::path assets() { return MIEN_TEST_ASSETS; }
+inline std::filesystem::path source_dir() { return MIEN_TEST_SOURCE_DIR; }
+
+/// A fresh, empty temporary directory for one test.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("mien-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+}  // namespace mien::test
+
+/// Use at the top of a test that needs ../shared/data:
+///   auto data = MIEN_REQUIRE_SHARED_DATA();
+/// CTest reports the test as skipped (SKIP_REGULAR_EXPRESSION "SKIPPED:").
+#define MIEN_REQUIRE_SHARED_DATA()                                                        \
+  ([]() {                                                                                 \
+    auto d = mien::test::shared_data();                                                   \
+    if (!d) MESSAGE("SKIPPED: ../shared/data is absent (set MIEN_SHARED_DATA to run this)"); \
+    return d;                                                                             \
+  }())
