@@ -37,20 +37,36 @@ target_include_directories(mien_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_gl PUBLIC mien_core PRIVATE mien_glad PkgConfig::OSMESA mien_warnings ${CMAKE_DL_LIBS})
 target_compile_definitions(mien_gl PRIVATE MIEN_DEFAULT_SHADER_DIR="${MIEN_SHADER_DIR}")
 
+# --- mien_detect: automatic landmarks through dlib where it is installed (optional) ---
+find_package(dlib QUIET)
+if(dlib_FOUND)
+  add_library(mien_detect STATIC detect/landmark_detector_dlib.cpp)
+  target_link_libraries(mien_detect PUBLIC mien_core PRIVATE dlib::dlib)
+  message(STATUS "dlib found: automatic landmarks enabled")
+else()
+  add_library(mien_detect STATIC detect/landmark_detector_none.cpp)
+  target_link_libraries(mien_detect PUBLIC mien_core)
+  message(STATUS "dlib not found: automatic landmarks disabled")
+endif()
+target_include_directories(mien_detect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mien_detect PRIVATE mien_warnings)
+
 # --- mien_cli: the headless commands (synth, warp, train, convert, eval, ...) ---
 file(GLOB MIEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(mien_cli STATIC ${MIEN_CLI_SOURCES})
 target_include_directories(mien_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_cli PUBLIC mien_core mien_gl PRIVATE mien_warnings)
+target_link_libraries(mien_cli PUBLIC mien_core mien_gl mien_detect PRIVATE mien_warnings)
 
 # --- mien_gui: the GLFW + Dear ImGui desktop app. Debian's libimgui-dev ships the
 # backends as sources; they are compiled here, without our warning flags. ---
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
 add_library(mien_imgui_backends STATIC
   ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
-target_include_directories(mien_imgui_backends SYSTEM PUBLIC ${IMGUI_BACKENDS})
-target_link_libraries(mien_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+target_include_directories(mien_imgui_backends SYSTEM PUBLIC ${IMGUI_BACKENDS} /usr/include/imgui/backends)
+target_link_libraries(mien_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW mien_glad ${CMAKE_DL_LIBS})
 target_compile_definitions(mien_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+# With LOADER_CUSTOM the backend declares no GL functions itself: glad's header does.
+target_compile_options(mien_imgui_backends PRIVATE -include glad/gl.h)
 
 file(GLOB MIEN_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 add_library(mien_gui STATIC ${MIEN_GUI_SOURCES})

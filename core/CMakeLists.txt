@@ -10,4 +10,4 @@ target_compile_definitions(mien_core PRIVATE
   MIEN_DEFAULT_ASSET_DIR="${MIEN_ASSET_DIR}"
   MIEN_VERSION_STRING="${PROJECT_VERSION}")
 # GLM: radians everywhere, no deprecated degree APIs.
-target_compile_definitions(mien_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_XYZW_ONLY)
+target_compile_definitions(mien_core PUBLIC GLM_FORCE_RADIANS)

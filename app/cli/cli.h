@@ -24,5 +24,7 @@ int cmd_train(const Args& args);
 int cmd_convert(const Args& args);
 int cmd_eval(const Args& args);
 int cmd_sheet(const Args& args);   ///< contact sheet like the paper's Figure 2
+int cmd_detect(const Args& args);
+int cmd_overlay(const Args& args);
 
 }  // namespace mien::cli

@@ -6,21 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "gl/gl_error.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 
 namespace mien::gl {
 
-/// Thrown when no usable GL is available (no OSMesa, GL too old), or a shader fails
-/// to compile/link (the message names the shader file and carries its log). The CLI
-/// catches it, warns, and falls back to the CPU warper.
-class GlUnavailable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Same contract as mien::warp_image (warp.h): destination starts as a copy of source,
 /// each triangle's `from` vertices (source pixels) land on its `to` vertices.
+/// Creates (once per process, then reuses) an OSMesa core 3.3 context; throws
+/// GlUnavailable when it cannot be had or a shader fails. Not for processes that
+/// already drive another GL context (the loaded function pointers are global): the
+/// app uses WarpRenderer::read_back() on its own context instead.
 Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,
                           const std::vector<Vec2>& to, const std::vector<Triangle>& triangles);
 

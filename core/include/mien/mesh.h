@@ -7,6 +7,7 @@
 // the mesh covers the whole image). Anchors never move. All coordinates in pixels.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "mien/types.h"
@@ -21,18 +22,31 @@ struct Mesh {
   std::size_t landmark_count = 0;      ///< vertices[0 .. landmark_count) are landmarks
 };
 
-/// Delaunay triangulation of a point set (Bowyer-Watson). Triangles oriented
-/// counter-clockwise in screen space (y down). Duplicate points are an error
-/// (DataError naming the indices).
+/// Anchors on the face ring of build_face_mesh.
+inline constexpr int kFaceRingAnchors = 12;
+
+/// Delaunay triangulation of a point set (Bowyer-Watson with ghost triangles, so
+/// collinear hull points such as border anchors are fine). Every point becomes a vertex;
+/// triangles are oriented counter-clockwise in screen space (signed_area > 0). For n
+/// points with h on the convex hull's boundary there are 2n - h - 2 triangles.
+/// DataError for fewer than 3 points, all points collinear, a non-finite coordinate, or
+/// duplicate points (naming the indices).
 std::vector<Triangle> delaunay_triangulation(const std::vector<Vec2>& points);
 
-/// Mesh for a face: landmarks + face ring + image border anchors, triangulated.
-/// The ring is an ellipse around the landmarks' bounding box, grown by `ring_margin`
-/// (fraction of the face size), clipped to the image.
+/// Mesh for a face: landmarks (pixels), then kFaceRingAnchors ring anchors, then 8
+/// border anchors (the image corners (0,0), (W,0), (W,H), (0,H) and the middle of each
+/// side), so the triangles cover exactly [0,W] x [0,H]. The ring is an ellipse through
+/// the corners of the landmarks' bounding box, grown by `ring_margin` times the face
+/// size (larger bounding-box side) / 2, clipped one pixel inside the image; anchors
+/// within a pixel of another vertex are dropped. With every anchor kept and the
+/// landmarks inside the image, FCP30 gives 2*50 - 8 - 2 = 90 triangles. Landmarks that
+/// coincide (a closed mouth) are separated by a hair for the triangulation only.
+/// DataError for no landmarks or a non-finite coordinate.
 Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height,
                      double ring_margin = 0.6);
 
-/// Mesh for an arbitrary point set (mien warp): points + image border anchors.
+/// Mesh for an arbitrary point set (mien warp): points (pixels) + the 8 border anchors,
+/// triangulated as build_face_mesh does.
 Mesh build_point_mesh(const Shape& points, int image_width, int image_height);
 
 /// The mesh's vertices with the landmarks replaced by `landmarks` (anchors unchanged).
@@ -41,13 +55,16 @@ std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks);
 /// Signed area in screen space (positive = counter-clockwise as drawn, y down).
 double signed_area(Vec2 a, Vec2 b, Vec2 c);
 
-/// Indices of triangles whose orientation flipped (or collapsed) between the
-/// reference vertices and the moved ones: fold-overs, to be shown to the user.
+/// Indices of triangles whose orientation flipped (or collapsed to zero area) between
+/// the reference vertices and the moved ones: fold-overs, to be shown to the user.
+/// Triangles already flat in the reference (coincident landmarks) are never reported.
 std::vector<int> find_foldovers(const std::vector<Triangle>& triangles,
                                 const std::vector<Vec2>& reference,
                                 const std::vector<Vec2>& moved);
 
-/// Reads "i j k" lines (comments with #); FileError on a bad line or index.
+/// Reads "i j k" lines (0-based vertex indices; '#' starts a comment; blank lines
+/// ignored). FileError naming the line for a malformed line, an index outside
+/// [0, vertex_count), a repeated index, or a file with no triangle.
 std::vector<Triangle> read_triangles(const std::string& path, std::size_t vertex_count);
 
 }  // namespace mien

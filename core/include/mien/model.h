@@ -3,15 +3,20 @@
 //
 // Every model knows the neutral face: all sliders at zero give zero displacement
 // *exactly* (the paper's normalized-Gaussian network does not do that by itself; see
-// README "The neutral face").
+// model_rbf.h and assets/training/README.md "The neutral face").
 //
-// Model file (JSON): {"format":"mien-model","version":1,"kind":"rbn1"|"rbn2"|...,
-//   "emotions":[...paper order...], "schema":"fcp30", "sigma":..., "centres":[[6]...],
-//   "weights":[[60]...], "standard_values":[60], "training":{"source":..., "samples":m,
-//   "trained":"ISO date", ...}}
+// Model file (JSON, version 1):
+//   {"format":"mien-model", "version":1, "kind":"rbn1"|"rbn2"|"additive",
+//    "emotions":[the paper's order, binding], "schema":"fcp30", ...kind-specific...,
+//    "training":{"source":..., "samples":m, "origins":{"measured":a,"authored":b,
+//                "annotated":c}, "trained":"ISO date", ...}}
+// For rbn1/rbn2 the kind-specific part is
+//    "sigma":s, "centres":[[6 numbers] x m+1], "centre_labels":[m+1 strings],
+//    "weights":[[60 numbers] x m+1] (standardized units), "standard_values":[60].
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +24,7 @@
 
 #include "mien/rbf.h"
 #include "mien/schema.h"
+#include "mien/sigma_selection.h"
 #include "mien/training_set.h"
 #include "mien/types.h"
 
@@ -39,32 +45,57 @@ class ExpressionModel {
   virtual std::vector<std::pair<std::string, double>> contributions(const EmotionVector& emotion) const = 0;
   virtual nlohmann::json to_json() const = 0;
 
+  /// displacement() into a new vector (convenience; allocates).
+  std::vector<double> displacement_vector(const EmotionVector& emotion) const;
+
   /// Synthesized FCPs in pixels for a neutral face in pixels (eqs. 5-8).
   Shape synthesize(const Shape& neutral_pixels, const EmotionVector& emotion,
                    const Schema& schema = Schema::fcp30()) const;
 };
 
 struct TrainOptions {
-  std::string kind = "rbn2";          ///< "rbn1", "rbn2", ...
-  std::optional<double> sigma;        ///< none = the model's default / automatic choice
+  std::string kind = "rbn2";          ///< "rbn1", "rbn2", "additive"
+  /// Given width. None = the kind's paper default (rbn1 0.5, rbn2 1), unless auto_sigma.
+  std::optional<double> sigma;
+  /// Pick sigma by leave-one-out cross-validation (sigma_selection.h); ignores `sigma`.
+  bool auto_sigma = false;
+  int sigma_grid = 25;                ///< number of sigmas the automatic choice scores
+  /// Samples with the same emotion vector: false = DataError naming both (an
+  /// interpolating network cannot give two outputs for one input); true = average
+  /// their displacements first (the paper's mean displacement), noted in the result.
+  bool average_duplicates = false;
 };
 
 struct TrainResult {
   std::unique_ptr<ExpressionModel> model;
   RbfTrainReport report;
-  std::size_t samples = 0;
+  std::size_t samples = 0;            ///< training samples used (without the added neutral)
   std::vector<std::string> notes;     ///< human-readable lines for the CLI / app
+  std::optional<SigmaSearch> sigma_search;  ///< the LOO table when sigma was automatic
 };
 
-/// Trains a model. DataError (never a crash) for duplicate inputs, sigma <= 0, a
-/// singular system, too few samples, or an unknown kind (listing the valid ones).
+/// Trains a model from training samples (normalized displacements). rbn1 uses every
+/// sample; rbn2 only the samples at full strength of one emotion (the others are
+/// listed in the notes). DataError (never a crash) for duplicate inputs, sigma <= 0, a
+/// singular system, no usable samples, a non-zero displacement at the all-zero
+/// emotion, mismatched displacement sizes, or an unknown kind (listing the valid ones).
+/// `provenance` is recorded in the model file (e.g. the training set's path).
 TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainOptions& options,
                         const std::string& provenance = {});
 
 /// Valid kinds for train_model, for messages and menus.
 std::vector<std::string> model_kinds();
 
+/// The paper's sigma for a kind (rbn1 0.5, rbn2 1); nullopt for kinds without one.
+std::optional<double> paper_sigma(const std::string& kind);
+
+/// Rebuilds a model from its JSON. DataError naming the bad field.
+std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j);
+
+/// FileError(path, problem) for a missing/unreadable file, bad JSON, wrong format or
+/// version, wrong emotion order or schema, mismatched shapes, non-finite numbers.
 std::unique_ptr<ExpressionModel> load_model(const std::filesystem::path& path);
-void save_model(const std::filesystem::path& path, const ExpressionModel& model);  ///< atomic
+/// Atomic (paths.h write_file_atomically). FileError on failure; the target is untouched.
+void save_model(const std::filesystem::path& path, const ExpressionModel& model);
 
 }  // namespace mien

@@ -4,6 +4,12 @@
 // A_ij = g_j(x_i). Written here rather than taken from a library because it *is* the
 // method being reproduced (the normalization, the centre choice, the conditioning
 // report all matter to the results); the linear algebra is Eigen's.
+//
+// Numerics: every evaluation subtracts the smallest exponent before exp() (the
+// log-sum-exp shift), which leaves the normalized basis unchanged but keeps it finite
+// far from every centre, where the plain quotient would be 0/0.
+
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -14,27 +20,36 @@ struct RbfTrainReport {
   double min_input_distance = 0.0;  ///< the paper's guidance range for sigma
   double max_input_distance = 0.0;
   double condition_number = 0.0;    ///< 2-norm condition of A (from its SVD)
-  double max_training_error = 0.0;  ///< max |s(x_i) - f_i| after the solve
+  double max_training_error = 0.0;  ///< max |s(x_i) - f_i| after the solve, target units
   double seconds = 0.0;             ///< wall time of the training
 };
+
+/// Above this 2-norm condition number the system counts as numerically singular:
+/// the solve would lose all but ~3 of double's 16 digits, so "exact interpolation"
+/// would no longer mean anything.
+inline constexpr double kMaxRbfConditionNumber = 1e13;
 
 class RbfNetwork {
  public:
   RbfNetwork() = default;
-  /// inputs: m x n (one training input per row), targets: m x n'. DataError when
-  /// m == 0, sizes disagree, sigma <= 0 or non-finite, two inputs coincide (naming
-  /// the rows), or A is numerically singular (reporting its condition number).
+  /// inputs: m x n (one training input per row), targets: m x n'. One shared sigma.
+  /// DataError when m == 0, sizes disagree, any value is non-finite, sigma <= 0 or
+  /// non-finite, two inputs coincide (naming the rows), or A is numerically singular
+  /// (condition number above kMaxRbfConditionNumber, reported in the message).
   static RbfNetwork train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
                           double sigma, RbfTrainReport* report = nullptr);
-  /// Rebuilds a trained network from stored parts (model files). Validates shapes.
+  /// Rebuilds a trained network from stored parts (model files): centres m x n,
+  /// sigmas m (one per centre, eq. 4's sigma_j), weights m x n'. DataError on
+  /// mismatched shapes, m == 0, non-finite values or a sigma <= 0.
   static RbfNetwork from_parts(Eigen::MatrixXd centres, Eigen::VectorXd sigmas,
                                Eigen::MatrixXd weights);
 
-  /// Normalized basis activations g_j(x), summing to 1 (m values).
+  /// Normalized basis activations g_j(x), summing to 1 (m values). x has n values.
   Eigen::VectorXd basis(const Eigen::VectorXd& x) const;
   /// s(x) (n' values).
   Eigen::VectorXd evaluate(const Eigen::VectorXd& x) const;
-  /// Allocation-free variant for the interactive loop; `out` must have n' entries.
+  /// Allocation-free, thread-safe variant for the interactive loop: `x` has n entries,
+  /// `out` n' entries (may not alias x). Bitwise the same result as evaluate().
   void evaluate_into(const double* x, double* out) const;
 
   const Eigen::MatrixXd& centres() const { return centres_; }  ///< m x n
@@ -42,15 +57,39 @@ class RbfNetwork {
   const Eigen::MatrixXd& weights() const { return weights_; }  ///< m x n'
   Eigen::Index input_size() const { return centres_.cols(); }
   Eigen::Index output_size() const { return weights_.cols(); }
+  Eigen::Index centre_count() const { return centres_.rows(); }
+  bool empty() const { return centres_.rows() == 0; }
 
  private:
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  void cache_layout();
+  /// Smallest exponent |x - mu_j|^2 / (2 sigma_j^2) over the centres (the shift).
+  double smallest_exponent(const double* x) const;
+
   Eigen::MatrixXd centres_;
   Eigen::VectorXd sigmas_;
   Eigen::MatrixXd weights_;
-  Eigen::RowVectorXd inv_two_sigma_sq_;  // cached 1 / (2 sigma_j^2)
+  Eigen::VectorXd inv_two_sigma_sq_;  // cached 1 / (2 sigma_j^2)
+  RowMajor centre_rows_;              // row-major copies: one centre / weight row is contiguous
+  RowMajor weight_rows_;
 };
 
-/// Min and max Euclidean distance between distinct rows of `inputs`.
+/// Min and max Euclidean distance between distinct rows of `inputs` (0, 0 for m < 2).
 std::pair<double, double> input_distance_range(const Eigen::MatrixXd& inputs);
+
+/// The normalized Gaussian matrix G_ij = g_j(points_i) for centres (rows) with
+/// per-centre sigmas: points k x n, centres m x n, sigmas m -> k x m, rows summing to 1.
+/// With points == centres this is the paper's A.
+Eigen::MatrixXd normalized_gaussian_matrix(const Eigen::MatrixXd& points,
+                                           const Eigen::MatrixXd& centres,
+                                           const Eigen::VectorXd& sigmas);
+
+/// The un-normalized Gaussian kernel Phi_ij = exp(-|points_i - centres_j|^2 / (2 sigma^2)).
+Eigen::MatrixXd gaussian_kernel_matrix(const Eigen::MatrixXd& points,
+                                       const Eigen::MatrixXd& centres, double sigma);
+
+/// 2-norm condition number sigma_max / sigma_min from the singular values (inf when
+/// the matrix is exactly singular).
+double condition_number_2norm(const Eigen::MatrixXd& a);
 
 }  // namespace mien

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mien {
@@ -25,6 +26,8 @@ class Schema {
   /// The bundled FCP30 schema (asset_path("fcp30.json")), loaded once.
   static const Schema& fcp30();
 
+  /// The schema's name as written in the file ("fcp30"); annotation files carry it.
+  const std::string& name() const { return name_; }
   std::size_t size() const { return points_.size(); }
   const SchemaPoint& point(std::size_t i) const { return points_.at(i); }
   const std::vector<SchemaPoint>& points() const { return points_; }
@@ -43,6 +46,7 @@ class Schema {
   std::vector<std::pair<int, int>> mirror_pairs() const;
 
  private:
+  std::string name_;
   std::vector<SchemaPoint> points_;
   int frame_left_ = -1;
   int frame_right_ = -1;

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/geometric.hpp>  // dot, length, distance, normalize for Vec2
 #include <glm/vec2.hpp>
 
 namespace mien {

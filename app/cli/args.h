@@ -1,0 +1,73 @@
+#pragma once
+// A small, strict option parser shared by the CLI commands.
+//   ArgParser p("synth", "Synthesize an expression on a face.");
+//   p.option("face", "IMG", "face photo (default: the bundled face)");
+//   p.flag("verbose", "print more");
+//   if (!p.parse(args)) return 0;   // --help was printed
+//   auto face = p.value("face");
+// Unknown options, missing values and stray positionals throw UsageError (exit 2).
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mien/types.h"
+
+namespace mien::cli {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class ArgParser {
+ public:
+  ArgParser(std::string command, std::string summary);
+
+  /// `--name VALUE` (also `--name=VALUE`); `short_name` like "o" gives `-o VALUE`.
+  ArgParser& option(const std::string& name, const std::string& value_name,
+                    const std::string& help, const std::string& short_name = {});
+  ArgParser& flag(const std::string& name, const std::string& help);
+  /// Positional arguments: `name` is shown in the usage line; `min`..`max` accepted.
+  ArgParser& positionals(const std::string& name, std::size_t min, std::size_t max,
+                         const std::string& help);
+  /// Free text appended to --help (examples, notes).
+  ArgParser& epilog(const std::string& text);
+
+  /// Parses; returns false when --help was asked for (usage printed to stdout).
+  bool parse(const std::vector<std::string>& args);
+
+  std::optional<std::string> value(const std::string& name) const;
+  std::string value_or(const std::string& name, const std::string& fallback) const;
+  /// Value that must be given (UsageError naming the option otherwise).
+  std::string required(const std::string& name) const;
+  bool has(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+  std::string usage() const;
+
+  /// Parses an integer/double option value strictly (UsageError naming the option).
+  int int_value(const std::string& name, int fallback) const;
+  double double_value(const std::string& name, double fallback) const;
+
+ private:
+  struct Spec {
+    std::string name, short_name, value_name, help;
+    bool takes_value = false;
+  };
+  const Spec* find(const std::string& word) const;
+
+  std::string command_, summary_, epilog_;
+  std::vector<Spec> specs_;
+  std::string positional_name_, positional_help_;
+  std::size_t positional_min_ = 0, positional_max_ = 0;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+/// "happy=0.8,sad=0.2" -> vector in paper order. Also accepts six comma-separated
+/// numbers. UsageError naming the bad part (unknown emotion, not a number, non-finite).
+EmotionVector parse_emotion(const std::string& text);
+
+}  // namespace mien::cli

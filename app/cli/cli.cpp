@@ -1,0 +1,85 @@
+// `mien <command>`: the command table, --help / --version, and the one place where
+// errors become exit codes (0 ok, 1 bad input, 2 bad usage).
+#include "cli/cli.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/args.h"
+#include "mien/error.h"
+#include "mien/paths.h"
+
+namespace mien::cli {
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const Args&);
+};
+
+constexpr Command kCommands[] = {
+    {"synth", "synthesize an expression on a face and write a PNG", cmd_synth},
+    {"warp", "warp an image so that one point set moves onto another", cmd_warp},
+    {"train", "train an expression model (rbn1, rbn2, ...) from a training set", cmd_train},
+    {"convert", "convert landmark files between .json, .pts and .tem", cmd_convert},
+    {"detect", "place the 30 FCPs automatically (dlib) and write an annotation", cmd_detect},
+    {"overlay", "draw a face's FCPs, their names and its face frame into a PNG", cmd_overlay},
+    {"eval", "measure smile transfer on real faces (London layout)", cmd_eval},
+    {"sheet", "render a contact sheet like the paper's Figure 2", cmd_sheet},
+};
+
+void print_help() {
+  std::printf(
+      "mien %s: facial expression synthesis by RBF networks and image warping\n\n"
+      "usage: mien                      open the desktop app on the bundled face\n"
+      "       mien FILE...              open photos, annotations or training sets in the app\n"
+      "       mien <command> [options]  run a headless command (no display needed)\n\n"
+      "commands:\n",
+      version_string());
+  for (const auto& c : kCommands) std::printf("  %-9s %s\n", c.name, c.summary);
+  std::printf(
+      "\nEvery command takes --help. Exit codes: 0 success, 1 bad input, 2 bad usage.\n"
+      "Bundled files live in the asset directory (override with MIEN_ASSETS).\n");
+}
+
+}  // namespace
+
+bool is_command(std::string_view word) {
+  if (word == "--help" || word == "-h" || word == "help" || word == "--version") return true;
+  for (const auto& c : kCommands)
+    if (word == c.name) return true;
+  return false;
+}
+
+int run(int argc, char** argv) {
+  const std::string name = argc > 1 ? argv[1] : "--help";
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_help();
+    return 0;
+  }
+  if (name == "--version") {
+    std::printf("mien %s\n", version_string());
+    return 0;
+  }
+  const Args args(argv + 2, argv + argc);
+  for (const auto& c : kCommands) {
+    if (name != c.name) continue;
+    try {
+      return c.run(args);
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "mien %s: %s\n", c.name, e.what());
+      return 2;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "mien %s: error: %s\n", c.name, e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mien %s: error: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "mien: unknown command '%s' (see mien --help)\n", name.c_str());
+  return 2;
+}
+
+}  // namespace mien::cli

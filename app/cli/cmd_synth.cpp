@@ -1,0 +1,71 @@
+// mien synth: the paper's whole pipeline, from a neutral face and its 30 FCPs to a
+// warped PNG: model -> displacements -> de-normalize (eqs. 5-8) -> mesh -> warp.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "cli/args.h"
+#include "cli/cli.h"
+#include "cli/common.h"
+#include "mien/annotation.h"
+#include "mien/image.h"
+#include "mien/mesh.h"
+#include "mien/model.h"
+#include "mien/paths.h"
+
+namespace mien::cli {
+
+int cmd_synth(const Args& args) {
+  ArgParser p("synth", "Synthesize an expression on a neutral face and write the warped photo as PNG.");
+  p.option("face", "IMG", "neutral face photo, PNG or JPEG (default: the bundled face)")
+      .option("fcp", "ANN", "its 30 FCPs: .json, .pts (30 or 68 points) or .tem (30 or 189) (default: the bundled annotation)")
+      .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
+      .option("emotion", "E", "slider values, e.g. happy=0.8,sad=0.2 or six numbers (default: all zero = neutral)")
+      .option("backend", "cpu|gl", "warp on the CPU (default: exact, no context to create) or on the GPU through OSMesa")
+      .option("output", "OUT.png", "the PNG to write", "o")
+      .option("points-out", "PTS", "also write the synthesized FCPs in image pixels (.json, .pts or .tem)")
+      .epilog("Example: mien synth --emotion happy=1 -o happy.png");
+  if (!p.parse(args)) return 0;
+  const std::string out = p.required("output");
+  const std::string face_path = p.value_or("face", asset_path(kDefaultFace).string());
+  const std::string fcp_path = p.value_or("fcp", p.has("face") ? "" : asset_path(kDefaultFacePoints).string());
+  if (fcp_path.empty()) throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");
+  const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
+  const EmotionVector emotion = parse_emotion(p.value_or("emotion", ""));
+  const Backend backend = parse_backend(p.value_or("backend", "cpu"));
+
+  const Image face = load_image(face_path);
+  const Shape neutral = read_fcp30(fcp_path);
+  check_points_fit(neutral, face, fcp_path);
+  const auto model = load_model(model_path);
+
+  const Shape expressive = model->synthesize(neutral, emotion);
+  const Mesh mesh = build_face_mesh(neutral, face.width, face.height);
+  const std::vector<Vec2> moved = moved_vertices(mesh, expressive);
+  const auto folds = find_foldovers(mesh.triangles, mesh.vertices, moved);
+  if (!folds.empty())
+    std::fprintf(stderr,
+                 "mien synth: warning: %zu triangle(s) fold over at this expression (points pass each "
+                 "other); the warp shows them folded\n",
+                 folds.size());
+
+  Backend used = Backend::cpu;
+  const Image result = warp_on(backend, face, mesh.vertices, moved, mesh.triangles, &used);
+  save_png(out, result);
+  if (const auto pts = p.value("points-out")) {
+    if (std::filesystem::path(*pts).extension() == ".json")
+      write_annotation(*pts, Annotation{expressive, std::filesystem::absolute(face_path)});
+    else
+      write_point_file(*pts, expressive);
+  }
+
+  double max_move = 0;
+  for (std::size_t i = 0; i < neutral.size(); ++i)
+    max_move = std::max(max_move, std::hypot(expressive[i].x - neutral[i].x, expressive[i].y - neutral[i].y));
+  std::printf("wrote %s (%dx%d, %s, model %s, emotion %s, largest FCP move %.2f px)\n", out.c_str(),
+              result.width, result.height, used == Backend::gl ? "gl" : "cpu", model->kind().c_str(),
+              format_emotion(emotion).c_str(), max_move);
+  return 0;
+}
+
+}  // namespace mien::cli

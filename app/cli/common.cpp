@@ -1,0 +1,47 @@
+#include "cli/common.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "cli/args.h"
+#include "gl/headless_warp.h"
+#include "mien/error.h"
+#include "mien/warp.h"
+
+namespace mien::cli {
+
+Backend parse_backend(const std::string& name) {
+  if (name == "cpu") return Backend::cpu;
+  if (name == "gl") return Backend::gl;
+  throw UsageError("--backend: expected 'cpu' or 'gl', got '" + name + "'");
+}
+
+Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& from,
+              const std::vector<Vec2>& to, const std::vector<Triangle>& triangles, Backend* used) {
+  if (backend == Backend::gl) {
+    try {
+      Image out = gl::warp_image_headless(source, from, to, triangles);
+      if (used) *used = Backend::gl;
+      return out;
+    } catch (const gl::GlUnavailable& e) {
+      std::fprintf(stderr, "mien: warning: GL backend unavailable, using the CPU warper: %s\n", e.what());
+    }
+  }
+  if (used) *used = Backend::cpu;
+  return warp_image(source, from, to, triangles);
+}
+
+void check_points_fit(const Shape& points, const Image& image, const std::string& points_path) {
+  // A face's points may sit slightly outside a tight crop, never far outside it.
+  const double margin = 0.5 * std::max(image.width, image.height);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec2 p = points[i];
+    if (p.x < -margin || p.y < -margin || p.x > image.width + margin || p.y > image.height + margin)
+      throw FileError(points_path, "point " + std::to_string(i) + " (" + std::to_string(p.x) + ", " +
+                                       std::to_string(p.y) + ") lies far outside the " +
+                                       std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                       " image: is this the annotation of another photo?");
+  }
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,325 @@
+#include "gl/warp_renderer.h"
+
+#include <cassert>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "gl/gl_check.h"
+#include "gl/shader_program.h"
+
+namespace mien::gl {
+namespace {
+
+/// Texture formats per channel count. One-channel images live in R8 textures whose
+/// green/blue read red, so they show as grey and the warp shader needs no special case.
+struct PixelFormat {
+  GLint internal;
+  GLenum format;
+};
+
+PixelFormat source_format(int channels) {
+  switch (channels) {
+    case 1: return {GL_R8, GL_RED};
+    case 3: return {GL_RGB8, GL_RGB};
+    case 4: return {GL_RGBA8, GL_RGBA};
+    default: break;
+  }
+  assert(!"Image channels must be 1, 3 or 4");
+  return {GL_RGBA8, GL_RGBA};
+}
+
+/// The render target keeps alpha for 3/4-channel images (RGB sources read alpha 1).
+PixelFormat target_format(int channels) {
+  return channels == 1 ? PixelFormat{GL_R8, GL_RED} : PixelFormat{GL_RGBA8, GL_RGBA};
+}
+
+void grey_swizzle(GLuint texture) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+  glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+}
+
+void sampler_state(GLuint texture, GLint filter) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+}
+
+GLuint make_sampler(GLint filter) {
+  GLuint s = 0;
+  glGenSamplers(1, &s);
+  glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, filter);
+  glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, filter);
+  glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return s;
+}
+
+std::vector<float> to_floats(const std::vector<Vec2>& points) {
+  std::vector<float> out;
+  out.reserve(points.size() * 2);
+  for (const Vec2& p : points) {
+    out.push_back(static_cast<float>(p.x));
+    out.push_back(static_cast<float>(p.y));
+  }
+  return out;
+}
+
+GLsizeiptr bytes(std::size_t count, std::size_t size) {
+  return static_cast<GLsizeiptr>(count * size);
+}
+
+}  // namespace
+
+struct WarpRenderer::Impl {
+  std::unique_ptr<ShaderProgram> warp;
+  std::unique_ptr<ShaderProgram> show;
+  GLuint source_texture = 0, target_texture = 0;
+  GLuint source_framebuffer = 0, target_framebuffer = 0;  // source: read side of the copy
+  GLuint mesh_vao = 0, destination_buffer = 0, source_buffer = 0, index_buffer = 0;
+  GLuint quad_vao = 0, quad_buffer = 0;
+  GLuint nearest_sampler = 0, linear_sampler = 0;
+  int width = 0, height = 0, channels = 0;
+  std::size_t vertex_count = 0, index_count = 0;
+  bool have_destination = false;
+
+  void draw_texture(GLuint texture, bool rows_bottom_up, const ViewTransform& view,
+                    bool smooth) const;
+};
+
+WarpRenderer::WarpRenderer() : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.warp = make_program("warp.vert", "warp.frag", {"u_image_to_ndc", "u_source", "u_source_size"});
+  m.show = make_program("image.vert", "image.frag",
+                        {"u_image_to_ndc", "u_image_size", "u_rows_bottom_up", "u_image"});
+
+  glGenTextures(1, &m.source_texture);
+  glGenTextures(1, &m.target_texture);
+  glGenFramebuffers(1, &m.source_framebuffer);
+  glGenFramebuffers(1, &m.target_framebuffer);
+
+  glGenVertexArrays(1, &m.mesh_vao);
+  glGenBuffers(1, &m.destination_buffer);
+  glGenBuffers(1, &m.source_buffer);
+  glGenBuffers(1, &m.index_buffer);
+  glBindVertexArray(m.mesh_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.destination_buffer);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, m.source_buffer);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(1);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer);  // recorded in the VAO
+
+  const float corners[8] = {0, 0, 1, 0, 0, 1, 1, 1};
+  glGenVertexArrays(1, &m.quad_vao);
+  glGenBuffers(1, &m.quad_buffer);
+  glBindVertexArray(m.quad_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.quad_buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glBindVertexArray(0);
+
+  m.nearest_sampler = make_sampler(GL_NEAREST);
+  m.linear_sampler = make_sampler(GL_LINEAR);
+  check_gl("creating the warp renderer's buffers and textures");
+}
+
+WarpRenderer::~WarpRenderer() {
+  Impl& m = *impl_;
+  glDeleteSamplers(1, &m.nearest_sampler);
+  glDeleteSamplers(1, &m.linear_sampler);
+  glDeleteVertexArrays(1, &m.quad_vao);
+  glDeleteBuffers(1, &m.quad_buffer);
+  glDeleteVertexArrays(1, &m.mesh_vao);
+  GLuint buffers[3] = {m.destination_buffer, m.source_buffer, m.index_buffer};
+  glDeleteBuffers(3, buffers);
+  GLuint framebuffers[2] = {m.source_framebuffer, m.target_framebuffer};
+  glDeleteFramebuffers(2, framebuffers);
+  GLuint textures[2] = {m.source_texture, m.target_texture};
+  glDeleteTextures(2, textures);
+}
+
+void WarpRenderer::set_source(const Image& source) {
+  assert(source.width > 0 && source.height > 0);
+  assert(source.pixels.size() == source.stride() * static_cast<std::size_t>(source.height));
+  Impl& m = *impl_;
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (source.width > max_size || source.height > max_size)
+    throw GlUnavailable("image " + std::to_string(source.width) + "x" + std::to_string(source.height) +
+                        " exceeds this context's GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+
+  // Rows are tightly packed: a 3-channel row of odd width is not 4-byte aligned.
+  GLint old_alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  PixelFormat in = source_format(source.channels);
+  glBindTexture(GL_TEXTURE_2D, m.source_texture);
+  // Image row 0 goes to texture row 0, so texcoord t = source y / height.
+  glTexImage2D(GL_TEXTURE_2D, 0, in.internal, source.width, source.height, 0, in.format,
+               GL_UNSIGNED_BYTE, source.pixels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
+  sampler_state(m.source_texture, GL_LINEAR);
+  if (source.channels == 1) grey_swizzle(m.source_texture);
+  check_gl("uploading the source image as a texture");
+
+  PixelFormat out = target_format(source.channels);
+  glBindTexture(GL_TEXTURE_2D, m.target_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, out.internal, source.width, source.height, 0, out.format,
+               GL_UNSIGNED_BYTE, nullptr);
+  sampler_state(m.target_texture, GL_LINEAR);
+  if (source.channels == 1) grey_swizzle(m.target_texture);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl("allocating the warp target texture");
+
+  StateScope scope;
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.target_framebuffer);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.target_texture, 0);
+  check_framebuffer("warp target");
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.source_framebuffer);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.source_texture, 0);
+  check_framebuffer("source image as a copy source");
+  check_gl("attaching the warp framebuffers");
+
+  m.width = source.width;
+  m.height = source.height;
+  m.channels = source.channels;
+}
+
+void WarpRenderer::set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles) {
+  Impl& m = *impl_;
+  std::vector<GLuint> indices;
+  indices.reserve(triangles.size() * 3);
+  for (const Triangle& t : triangles)
+    for (int v : t) {
+      assert(v >= 0 && static_cast<std::size_t>(v) < from.size());
+      indices.push_back(static_cast<GLuint>(v));
+    }
+  std::vector<float> source = to_floats(from);
+  glBindVertexArray(m.mesh_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.source_buffer);
+  glBufferData(GL_ARRAY_BUFFER, bytes(source.size(), sizeof(float)), source.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes(indices.size(), sizeof(GLuint)), indices.data(),
+               GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, m.destination_buffer);
+  glBufferData(GL_ARRAY_BUFFER, bytes(source.size(), sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+  glBindVertexArray(0);
+  check_gl("uploading the mesh");
+  m.vertex_count = from.size();
+  m.index_count = indices.size();
+  m.have_destination = false;
+}
+
+void WarpRenderer::set_destination(const std::vector<Vec2>& to) {
+  Impl& m = *impl_;
+  assert(to.size() == m.vertex_count && "set_destination needs one vertex per set_mesh vertex");
+  std::vector<float> destination = to_floats(to);
+  glBindBuffer(GL_ARRAY_BUFFER, m.destination_buffer);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(destination.size(), sizeof(float)), destination.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  check_gl("updating the destination vertices");
+  m.have_destination = true;
+}
+
+void WarpRenderer::render() {
+  Impl& m = *impl_;
+  assert(m.width > 0 && "set_source first");
+  assert(m.have_destination && "set_mesh and set_destination first");
+  StateScope scope;
+  plain_draw_state();
+
+  // Target = copy of the source. The target stores image row 0 at its top (GL row
+  // h-1; see below), hence the flipped destination rectangle.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.source_framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.target_framebuffer);
+  glBlitFramebuffer(0, 0, m.width, m.height, 0, m.height, m.width, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  check_gl("copying the source into the warp target");
+
+  // Image y = 0 maps to NDC y = +1, the top of the framebuffer: GL's window space is
+  // then image space turned upright, and its fill rule (top-left in window space) is
+  // the CPU warper's top-left rule in image space.
+  glViewport(0, 0, m.width, m.height);
+  glUseProgram(m.warp->id());
+  glm::mat3 to_ndc = ViewTransform::identity(m.width, m.height).image_to_ndc();
+  glUniformMatrix3fv(m.warp->uniform("u_image_to_ndc"), 1, GL_FALSE, &to_ndc[0][0]);
+  glUniform2f(m.warp->uniform("u_source_size"), static_cast<float>(m.width), static_cast<float>(m.height));
+  glUniform1i(m.warp->uniform("u_source"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, m.source_texture);
+  glBindSampler(0, 0);  // the texture's own state: linear, clamp to edge
+  glBindVertexArray(m.mesh_vao);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  check_gl("drawing the warp triangles");
+}
+
+void WarpRenderer::finish() const { glFinish(); }
+
+Image WarpRenderer::read_back() const {
+  const Impl& m = *impl_;
+  assert(m.width > 0 && "set_source first");
+  StateScope scope;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.target_framebuffer);
+  GLint old_alignment = 4;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &old_alignment);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  Image upside_down(m.width, m.height, m.channels);
+  GLenum format = m.channels == 1 ? GL_RED : m.channels == 3 ? GL_RGB : GL_RGBA;
+  glReadPixels(0, 0, m.width, m.height, format, GL_UNSIGNED_BYTE, upside_down.pixels.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, old_alignment);
+  check_gl("reading back the warped image");
+  // GL rows come bottom-up; the target holds image row 0 at its top.
+  Image image(m.width, m.height, m.channels);
+  for (int y = 0; y < m.height; ++y)
+    std::memcpy(image.row(y), upside_down.row(m.height - 1 - y), image.stride());
+  return image;
+}
+
+void WarpRenderer::Impl::draw_texture(GLuint texture, bool rows_bottom_up, const ViewTransform& view,
+                                      bool smooth) const {
+  assert(width > 0 && "set_source first");
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glViewport(0, 0, view.view_width, view.view_height);
+  glUseProgram(show->id());
+  glm::mat3 to_ndc = view.image_to_ndc();
+  glUniformMatrix3fv(show->uniform("u_image_to_ndc"), 1, GL_FALSE, &to_ndc[0][0]);
+  glUniform2f(show->uniform("u_image_size"), static_cast<float>(width), static_cast<float>(height));
+  glUniform1i(show->uniform("u_rows_bottom_up"), rows_bottom_up ? 1 : 0);
+  glUniform1i(show->uniform("u_image"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glBindSampler(0, smooth ? linear_sampler : nearest_sampler);
+  glBindVertexArray(quad_vao);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+  glBindSampler(0, 0);
+  glUseProgram(0);
+  check_gl("drawing the image into the view");
+}
+
+void WarpRenderer::draw_result(const ViewTransform& view, bool smooth) const {
+  impl_->draw_texture(impl_->target_texture, true, view, smooth);
+}
+
+void WarpRenderer::draw_source(const ViewTransform& view, bool smooth) const {
+  impl_->draw_texture(impl_->source_texture, false, view, smooth);
+}
+
+unsigned WarpRenderer::result_texture() const { return impl_->target_texture; }
+int WarpRenderer::width() const { return impl_->width; }
+int WarpRenderer::height() const { return impl_->height; }
+int WarpRenderer::channels() const { return impl_->channels; }
+
+}  // namespace mien::gl

@@ -1,0 +1,94 @@
+#pragma once
+// The GPU warp (issue 3): the source image as a texture, the mesh as textured
+// triangles - positions from the destination (expressive) vertices, texture
+// coordinates from the source (neutral) vertices - drawn into an offscreen framebuffer
+// at the image's own resolution. The same code serves the GLFW window and OSMesa: it
+// only needs a current OpenGL 3.3 core context whose functions were loaded
+// (gl_loader.h; OsMesaContext does both).
+//
+// Pixel convention (matches the CPU warper, warp.h): destination pixel (i, j) is drawn
+// when its centre (i+.5, j+.5) is inside a destination triangle (GL's fill rule, which
+// under our y-flip is top-left in image space), the source is sampled bilinearly
+// between texel centres with clamp-to-edge, and a pixel whose source point is a texel
+// centre gets that texel exactly (so identity parts of the mesh copy the image).
+// Pixels no triangle covers keep the source (the target starts as a copy of it).
+//
+// Typical use in the app (context current, functions loaded):
+//   WarpRenderer warp;                       // compiles shaders/warp.{vert,frag}
+//   warp.set_source(image);                  // once per image
+//   warp.set_mesh(mesh.vertices, mesh.triangles);   // once per neutral annotation
+//   warp.set_destination(expressive_vertices);      // per slider change
+//   warp.render();                           // into the offscreen target
+//   canvas.begin(); warp.draw_result(view); overlay.draw(scene, options, view); canvas.end();
+//   ImGui::Image(canvas.texture_id(), size, ImVec2(0, 1), ImVec2(1, 0));
+// Every GL object is released in the destructor, which needs the same context current.
+// No GL type appears in this header.
+
+#include <memory>
+#include <vector>
+
+#include "gl/gl_error.h"
+#include "gl/view_transform.h"
+#include "mien/image.h"
+#include "mien/mesh.h"
+
+namespace mien::gl {
+
+class WarpRenderer {
+ public:
+  /// Compiles and links the warp and display programs (shaders/warp.vert, warp.frag,
+  /// image.vert, image.frag; see shader_program.h for where they are read from).
+  /// Throws GlUnavailable naming the shader file, GLSL version and log on failure.
+  WarpRenderer();
+  ~WarpRenderer();
+  WarpRenderer(const WarpRenderer&) = delete;
+  WarpRenderer& operator=(const WarpRenderer&) = delete;
+
+  /// Uploads the image (1, 3 or 4 channels, any size >= 1x1 up to GL_MAX_TEXTURE_SIZE)
+  /// and sizes the offscreen target to it. Throws GlUnavailable when the size exceeds
+  /// what the context supports or a GL call fails. Invalidates the last render.
+  void set_source(const Image& source);
+
+  /// The mesh topology and its source-side vertices (pixels in the source image).
+  /// Triangle indices must be < from.size() (asserted).
+  void set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles);
+
+  /// The destination-side vertices (pixels), one per `from` vertex (asserted). Cheap:
+  /// only the position buffer is updated. Call render() afterwards.
+  void set_destination(const std::vector<Vec2>& to);
+
+  /// Draws: target = copy of source, then every triangle. Needs set_source, set_mesh and
+  /// set_destination first (asserted). Does not wait for the GPU (read_back does;
+  /// benchmarks call finish()). Restores the framebuffer binding and viewport it found.
+  void render();
+
+  /// Waits until every GL command issued so far has completed (glFinish).
+  void finish() const;
+
+  /// The last render as an Image with the source's size and channel count (top row
+  /// first, like every mien::Image). Throws GlUnavailable on a GL error.
+  Image read_back() const;
+
+  /// Draws the last render into the currently bound framebuffer with `view`
+  /// (sets the viewport to view.view_width x view_height). `smooth` = bilinear when
+  /// scaled, else nearest (pixels stay visible when zoomed in).
+  void draw_result(const ViewTransform& view, bool smooth = false) const;
+
+  /// Same for the unwarped source (e.g. while annotating the neutral face).
+  void draw_source(const ViewTransform& view, bool smooth = false) const;
+
+  /// The offscreen target's colour texture (a GLuint; RGBA8, or R8 shown as grey for
+  /// 1-channel sources). Its rows are bottom-up, as for any GL render target: with
+  /// ImGui use ImGui::Image((ImTextureID)(intptr_t)id, size, ImVec2(0, 1), ImVec2(1, 0)).
+  unsigned result_texture() const;
+
+  int width() const;    ///< of the source and target, pixels (0 before set_source)
+  int height() const;
+  int channels() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mien::gl

@@ -1,0 +1,259 @@
+// Annotate: guided placement of the FCPs (next point named and lit on a schematic
+// face; each click places it), dragging, re-placing, arrow-key nudges, hover names,
+// wheel zoom at the cursor, middle-drag / space+drag pan.
+#include <algorithm>
+#include <cmath>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "gl/overlay_renderer.h"
+#include "gui/app.h"
+
+namespace mien::gui {
+namespace {
+
+constexpr float kPickRadius = 8.0f;     // screen points: how close a press must be to grab a point
+constexpr float kDragThreshold = 3.0f;  // screen points: below this a press+release is a click
+
+float distance(ImVec2 a, ImVec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+ImU32 group_colour(const std::string& group) {
+  if (group == "brows") return IM_COL32(240, 190, 90, 255);
+  if (group == "eyes") return IM_COL32(110, 200, 255, 255);
+  return IM_COL32(255, 120, 130, 255);
+}
+
+}  // namespace
+
+void draw_schematic_face(const App& app, int next, ImVec2 size) {
+  const AppState& s = app.s;
+  const ImVec2 min = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(size);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(min, ImVec2(min.x + size.x, min.y + size.y), IM_COL32(40, 40, 48, 255), 6.0f);
+  if (s.schematic.size() != s.schema->size()) {
+    draw->AddText(ImVec2(min.x + 8, min.y + 8), IM_COL32(200, 200, 200, 255), "(no schematic face)");
+    return;
+  }
+  // The template spans [0,1]^2 in its longer side; leave room for the face outline.
+  const float inner = std::min(size.x, size.y) * 0.62f;
+  const ImVec2 centre(min.x + size.x * 0.5f, min.y + size.y * 0.47f);
+  auto at = [&](Vec2 p) {
+    return ImVec2(centre.x + static_cast<float>(p.x - 0.5) * inner, centre.y + static_cast<float>(p.y - 0.5) * inner);
+  };
+  ImVec2 outline[48];
+  for (int k = 0; k < 48; ++k) {
+    const float a = 2.0f * 3.14159265f * static_cast<float>(k) / 48.0f;
+    outline[k] = ImVec2(centre.x + inner * 0.72f * std::cos(a), centre.y + inner * 0.95f * std::sin(a));
+  }
+  draw->AddPolyline(outline, 48, IM_COL32(150, 150, 160, 200), ImDrawFlags_Closed, 1.5f);
+  for (std::size_t i = 0; i < s.schematic.size(); ++i) {
+    const bool placed = i < s.edit.points.size();
+    const ImU32 colour = placed ? group_colour(s.schema->point(i).group) : IM_COL32(110, 110, 120, 255);
+    draw->AddCircleFilled(at(s.schematic[i]), 3.0f, colour);
+  }
+  if (next >= 0 && next < static_cast<int>(s.schematic.size())) {
+    const ImVec2 p = at(s.schematic[static_cast<std::size_t>(next)]);
+    draw->AddCircleFilled(p, 6.0f, IM_COL32(255, 60, 230, 255));
+    draw->AddCircle(p, 10.0f, IM_COL32(255, 60, 230, 255), 24, 2.0f);
+  }
+}
+
+void AnnotatePanel::draw_side(App& app) {
+  AppState& s = app.s;
+  ImGui::TextUnformatted("Annotate");
+  ImGui::Separator();
+  if (!s.face.has_image()) {
+    ImGui::TextWrapped("No photo. Open one with File > Open (Ctrl+O), by dropping it on the window, or on the "
+                       "command line: mien FACE.jpg");
+    return;
+  }
+  ImGui::TextWrapped("%s", s.face.image_path.filename().string().c_str());
+  ImGui::TextDisabled("%dx%d, saves to %s", s.face.image.width, s.face.image.height,
+                      s.face.annotation_path.filename().string().c_str());
+  ImGui::ProgressBar(static_cast<float>(s.edit.points.size()) / static_cast<float>(s.schema->size()), ImVec2(-1, 0),
+                     (std::to_string(s.edit.points.size()) + " / " + std::to_string(s.schema->size()) + " points").c_str());
+  const int next = s.next_point();
+  ImGui::Spacing();
+  if (next >= 0) {
+    const SchemaPoint& p = s.schema->point(static_cast<std::size_t>(next));
+    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.9f, 1.0f), "%s #%d  %s", s.annotate.replace >= 0 ? "Re-place" : "Next",
+                       next, p.name.c_str());
+    ImGui::TextWrapped("%s", p.where.c_str());
+    app.layout.text("next_point", p.name);
+  } else {
+    ImGui::TextColored(ImVec4(0.4f, 1.0f, 0.5f, 1.0f), "All points placed.");
+    ImGui::TextWrapped("Drag a point to move it; select it and press the arrow keys to nudge it; R re-places it.");
+  }
+  draw_schematic_face(app, next, ImVec2(ImGui::GetContentRegionAvail().x, 200));
+  if (s.annotate.replace >= 0 && ImGui::Button("Cancel re-place")) s.annotate.replace = -1;
+
+  if (s.annotate.selected >= 0 && s.annotate.selected < static_cast<int>(s.edit.points.size())) {
+    const auto i = static_cast<std::size_t>(s.annotate.selected);
+    ImGui::Separator();
+    ImGui::Text("Selected #%zu %s", i, s.schema->point(i).name.c_str());
+    ImGui::Text("at (%.1f, %.1f) px", s.edit.points[i].x, s.edit.points[i].y);
+    if (ImGui::Button("Re-place")) app.commands.run("edit.replace-selected");
+    ImGui::SameLine();
+    if (ImGui::Button("Deselect")) s.annotate.selected = -1;
+  }
+  ImGui::Separator();
+  if (ImGui::Button("Undo")) app.commands.run("edit.undo");
+  ImGui::SameLine();
+  if (ImGui::Button("Redo")) app.commands.run("edit.redo");
+  ImGui::SameLine();
+  if (ImGui::Button("Remove last")) app.commands.run("edit.remove-last-point");
+  ImGui::SameLine();
+  if (ImGui::Button("Fit")) app.commands.run("view.fit");
+  if (ImGui::Button("Save (Ctrl+S)")) app.commands.run("file.save");
+  app.layout.item("annotate.save");
+  ImGui::SameLine();
+  if (ImGui::Button("Import .pts/.tem")) app.commands.run("file.import-points");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!s.face_complete());
+  if (ImGui::Button("Export .pts")) app.commands.run("file.export-pts");
+  ImGui::SameLine();
+  if (ImGui::Button(".tem")) app.commands.run("file.export-tem");
+  ImGui::EndDisabled();
+  if (ImGui::CollapsingHeader("How to")) {
+    ImGui::TextWrapped(
+        "Click: place the next point.  Drag a point: move it.  Right-click a point: re-place it.  "
+        "Arrow keys: nudge the selected point 1 px (Shift 10 px, Ctrl 0.1 px).  Backspace: remove the last point.  "
+        "Wheel: zoom at the cursor.  Middle drag or Space+drag: pan.  F: fit.  Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
+  }
+  if (ImGui::CollapsingHeader("Points")) {
+    for (std::size_t i = 0; i < s.schema->size(); ++i) {
+      const bool placed = i < s.edit.points.size();
+      const std::string label = std::to_string(i) + "  " + s.schema->point(i).name + (placed ? "" : "  (not placed)");
+      if (ImGui::Selectable(label.c_str(), s.annotate.selected == static_cast<int>(i)) && placed)
+        s.annotate.selected = static_cast<int>(i);
+    }
+  }
+}
+
+void AnnotatePanel::draw_main(App& app, ImVec2 size) {
+  AppState& s = app.s;
+  if (!s.face.has_image()) {
+    ImGui::TextWrapped("Drop a photo here.");
+    return;
+  }
+  const bool hovered = image.place("##annotate", size, s.face.image.width, s.face.image.height);
+  app.layout.view("annotate", image.view);
+  const bool navigating = image.view.navigate(hovered);
+  const ImGuiIO& io = ImGui::GetIO();
+  Shape& points = s.edit.points;
+
+  // Which point is under the cursor.
+  int hover = -1;
+  float best = kPickRadius;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float d = distance(image.view.to_screen(points[i]), io.MousePos);
+    if (d <= best) {
+      best = d;
+      hover = static_cast<int>(i);
+    }
+  }
+  s.annotate.hovered = hovered ? hover : -1;
+
+  if (hovered && !navigating && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    pressed = true;
+    dragging = false;
+    press_point = hover;
+    press_pos = io.MousePos;
+    if (hover >= 0) drag_grab = points[static_cast<std::size_t>(hover)] - image.view.to_image(io.MousePos);
+  }
+  if (pressed && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (!dragging && press_point >= 0 && press_point < static_cast<int>(points.size()) &&
+        distance(io.MousePos, press_pos) > kDragThreshold) {
+      dragging = true;
+      app.record("move point " + std::to_string(press_point));
+      s.annotate.selected = press_point;
+    }
+    if (dragging) {
+      Vec2 p = image.view.to_image(io.MousePos) + drag_grab;
+      p = glm::clamp(p, Vec2(0, 0), Vec2(s.face.image.width, s.face.image.height));
+      points[static_cast<std::size_t>(press_point)] = p;
+      app.points_changed();
+    }
+  }
+  if (pressed && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    pressed = false;
+    if (!dragging) {
+      const Vec2 p = image.view.to_image(press_pos);
+      const int next = s.next_point();
+      if (next >= 0 && image.view.contains_image_point(p)) {
+        if (s.annotate.replace >= 0) {
+          app.record("re-place point " + std::to_string(next));
+          points[static_cast<std::size_t>(next)] = p;
+          s.annotate.replace = -1;
+          s.annotate.selected = next;
+        } else {
+          app.record("place point " + std::to_string(next));
+          points.push_back(p);
+          s.annotate.selected = -1;
+        }
+        app.points_changed();
+      } else {
+        s.annotate.selected = press_point;
+      }
+    }
+    dragging = false;
+  }
+  if (hovered && hover >= 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+    s.annotate.selected = hover;
+    s.annotate.replace = hover;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    s.annotate.replace = -1;
+    s.annotate.selected = -1;
+  }
+
+  // Arrow keys nudge the selected point (each press one undo step).
+  const int sel = s.annotate.selected;
+  if (sel >= 0 && sel < static_cast<int>(points.size()) && !io.WantTextInput) {
+    const double step = io.KeyShift ? 10.0 : (io.KeyCtrl ? 0.1 : 1.0);
+    Vec2 delta(0, 0);
+    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) delta.x -= step;
+    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) delta.x += step;
+    if (ImGui::IsKeyPressed(GLFW_KEY_UP)) delta.y -= step;
+    if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) delta.y += step;
+    if (delta != Vec2(0, 0)) {
+      app.record("nudge point " + std::to_string(sel));
+      points[static_cast<std::size_t>(sel)] += delta;
+      app.points_changed();
+    }
+  }
+
+  try {
+    app.live.ensure_source(*app.warp, s.face);
+    image.compose([&](const gl::ViewTransform& t) {
+      app.warp->draw_source(t, image.view.scale < 1.0f);
+      gl::OverlayScene scene;
+      scene.points = points;
+      scene.selected = s.annotate.selected;
+      scene.next = s.annotate.replace;
+      gl::OverlayOptions options;
+      options.point_radius = 4.0f;
+      app.overlay->draw(scene, options, t);
+    });
+  } catch (const std::exception& e) {
+    s.messages.error(e.what());
+  }
+
+  // Names on hover, and the next point's name by the cursor.
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  if (s.annotate.hovered >= 0) {
+    const SchemaPoint& p = s.schema->point(static_cast<std::size_t>(s.annotate.hovered));
+    ImGui::SetTooltip("#%d %s\n%s", s.annotate.hovered, p.name.c_str(), p.where.c_str());
+  } else if (hovered && !navigating && s.next_point() >= 0) {
+    const SchemaPoint& p = s.schema->point(static_cast<std::size_t>(s.next_point()));
+    const ImVec2 at(io.MousePos.x + 14, io.MousePos.y + 10);
+    draw->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + ImGui::CalcTextSize(p.name.c_str()).x + 2, at.y + 15),
+                        IM_COL32(0, 0, 0, 160));
+    draw->AddText(at, IM_COL32(255, 120, 240, 255), p.name.c_str());
+  }
+}
+
+}  // namespace mien::gui

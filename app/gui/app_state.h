@@ -1,0 +1,137 @@
+#pragma once
+// The app's state in one owned struct (Polyscope's Context habit): documents, what
+// undo covers, the model, view settings and messages. Panels read and edit it; the
+// commands in app.cpp are the only way state changes that the user asked for.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gui/app_options.h"
+#include "gui/recent_files.h"
+#include "gui/undo_stack.h"
+#include "mien/annotation.h"
+#include "mien/image.h"
+#include "mien/model.h"
+#include "mien/schema.h"
+#include "mien/training_set.h"
+
+namespace mien::gui {
+
+enum class View { annotate, train, mix, teach };
+const char* view_name(View v);
+
+/// Everything undo/redo covers. Small enough to snapshot whole (undo_stack.h).
+struct Editable {
+  Shape points;             ///< the open face's FCPs placed so far, pixels, schema order
+  EmotionVector mix{};      ///< the six sliders, paper order
+  TrainingSet training;     ///< subjects, labels, derived samples
+  int training_revision = 0;  ///< bumped by every training-set edit (for the unsaved marker)
+};
+
+/// Where the open face came from and where Ctrl+S writes it.
+struct FaceDocument {
+  std::filesystem::path image_path;       ///< the photo (absolute)
+  std::filesystem::path annotation_path;  ///< the .json Ctrl+S writes (absolute)
+  Image image;                            ///< as loaded (1, 3 or 4 channels)
+  Shape saved_points;                     ///< what is on disk: differs from Editable::points = unsaved
+  int image_revision = 0;                 ///< bumped when `image` changes (renderer re-upload)
+  /// When the face is a training-set photo: which one (subject index, entry index;
+  /// entry -1 = the subject's neutral). Edits are mirrored into the set.
+  int training_subject = -1;
+  int training_entry = -1;
+  bool has_image() const { return !image.empty(); }
+  bool linked_to_training() const { return training_subject >= 0; }
+};
+
+struct TrainingDocument {
+  bool loaded = false;
+  std::filesystem::path path;   ///< empty until saved once
+  int saved_revision = 0;
+};
+
+/// The model that drives the sliders, and the last training report.
+struct ModelSlot {
+  std::unique_ptr<ExpressionModel> model;
+  std::string label;                      ///< file name or "trained <kind>"
+  std::optional<RbfTrainReport> report;   ///< of the last training in this session
+  std::vector<std::string> notes;
+  std::size_t samples = 0;
+  int revision = 0;                       ///< bumped whenever `model` is replaced
+};
+
+enum class MixLayout { side_by_side, synthesized, neutral };
+
+struct MixSettings {
+  MixLayout layout = MixLayout::side_by_side;
+  bool show_points = false;
+  bool show_mesh = false;
+  bool show_arrows = true;
+  bool show_foldovers = true;
+  // Animation from neutral to the slider state.
+  bool playing = false;
+  double play_seconds = 1.5;
+  double play_started = 0.0;   ///< glfwGetTime() at start
+  double play_t = 1.0;         ///< 0 = neutral, 1 = slider state
+  int export_frames = 25;
+};
+
+/// Messages: an error opens a modal; info goes to the status bar and the log.
+struct Messages {
+  std::vector<std::string> log;
+  std::string pending_error;   ///< shown in a modal until dismissed
+  std::string status;
+  void info(std::string s);
+  void error(std::string s);
+};
+
+struct AnnotateState {
+  int selected = -1;       ///< selected point (arrow keys nudge it)
+  int replace = -1;        ///< point to re-place with the next click, -1 = none
+  int hovered = -1;
+};
+
+struct FrameStats {
+  double last_frame_ms = 0.0;
+  double warp_ms = 0.0;          ///< model + mesh + GPU warp of the last update
+  double avg_ms = 0.0, max_ms = 0.0;  ///< over the last report window
+  int frames_in_window = 0;
+  double window_sum = 0.0, window_max = 0.0, window_start = 0.0;
+  double warp_sum = 0.0;
+  int warp_count = 0;
+};
+
+struct AppState {
+  AppOptions options;
+  const Schema* schema = nullptr;
+  View view = View::mix;
+  Editable edit;
+  UndoStack<Editable> undo;
+  FaceDocument face;
+  TrainingDocument training_doc;
+  ModelSlot model;
+  MixSettings mix;
+  AnnotateState annotate;
+  Messages messages;
+  RecentFiles recent;
+  FrameStats stats;
+  Shape schematic;                ///< template face for the guided-placement drawing (normalized to [0,1]^2)
+  bool quit_requested = false;    ///< set by file.quit; the close dialog may cancel it
+  std::string autosave_offer;     ///< an autosave found beside the opened file, to offer
+  double last_autosave = 0.0;
+  Shape last_autosaved_points;
+
+  bool face_dirty() const { return face.has_image() && edit.points != face.saved_points; }
+  bool training_dirty() const {
+    return training_doc.loaded && edit.training_revision != training_doc.saved_revision;
+  }
+  bool dirty() const { return face_dirty() || training_dirty(); }
+  bool face_complete() const { return schema && edit.points.size() == schema->size(); }
+  /// The point the next click places (-1 when the face is complete and nothing is re-placed).
+  int next_point() const;
+};
+
+}  // namespace mien::gui

@@ -1,0 +1,134 @@
+#include "gui/documents.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include <nlohmann/json.hpp>
+
+#include "mien/error.h"
+#include "mien/paths.h"
+
+namespace mien::gui {
+namespace fs = std::filesystem;
+namespace {
+
+std::string lower_ext(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+fs::path absolute_normal(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  return (ec ? p : a).lexically_normal();
+}
+
+bool newer_than(const fs::path& a, const fs::path& b) {
+  std::error_code ec1, ec2;
+  if (!fs::exists(a, ec1)) return false;
+  if (!fs::exists(b, ec2)) return true;
+  return fs::last_write_time(a, ec1) > fs::last_write_time(b, ec2);
+}
+
+void check_point_count(const Shape& points, const Schema& schema, const fs::path& path) {
+  if (points.size() > schema.size())
+    throw FileError(path.string(), "has " + std::to_string(points.size()) + " points, the schema has " +
+                                       std::to_string(schema.size()));
+}
+
+}  // namespace
+
+FileKind classify_file(const fs::path& path) {
+  const std::string ext = lower_ext(path);
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return FileKind::photo;
+  if (ext == ".pts" || ext == ".tem") return FileKind::point_file;
+  if (ext != ".json") return FileKind::unknown;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw FileError(path.string(), std::string("not valid JSON: ") + e.what());
+  }
+  const std::string format = j.is_object() && j.contains("format") && j["format"].is_string()
+                                 ? j["format"].get<std::string>() : "";
+  if (format == "mien-annotation") return FileKind::annotation;
+  if (format == "mien-trainingset") return FileKind::training_set;
+  if (format == "mien-model") return FileKind::model;
+  throw FileError(path.string(), "unknown \"format\" '" + format +
+                                     "' (expected mien-annotation, mien-trainingset or mien-model)");
+}
+
+fs::path annotation_path_for(const fs::path& photo) {
+  return photo.parent_path() / (photo.stem().string() + ".fcp.json");
+}
+
+fs::path autosave_path_for(const fs::path& annotation) {
+  // Keeps the .json extension so the ordinary annotation reader and writer serve it.
+  return annotation.parent_path() / (annotation.stem().string() + ".autosave.json");
+}
+
+bool is_bundled(const fs::path& path) {
+  try {
+    const fs::path assets = absolute_normal(asset_dir());
+    const fs::path p = absolute_normal(path);
+    auto [a, b] = std::mismatch(assets.begin(), assets.end(), p.begin(), p.end());
+    return a == assets.end();
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) {
+  LoadedFace out;
+  const fs::path photo = absolute_normal(photo_in);
+  out.doc.image_path = photo;
+  out.doc.image = load_image(photo);
+  out.doc.annotation_path = annotation_path_for(photo);
+  std::error_code ec;
+  if (fs::exists(out.doc.annotation_path, ec)) {
+    Annotation a = read_annotation(out.doc.annotation_path, schema);
+    check_point_count(a.points, schema, out.doc.annotation_path);
+    out.points = a.points;
+  }
+  out.doc.saved_points = out.points;
+  const fs::path autosave = autosave_path_for(out.doc.annotation_path);
+  if (newer_than(autosave, out.doc.annotation_path)) out.autosave = autosave;
+  return out;
+}
+
+LoadedFace load_face_from_annotation(const fs::path& annotation_in, const Schema& schema) {
+  const fs::path annotation = absolute_normal(annotation_in);
+  Annotation a = read_annotation(annotation, schema);
+  check_point_count(a.points, schema, annotation);
+  if (a.image.empty()) throw FileError(annotation.string(), "names no \"image\" to annotate");
+  const fs::path photo = a.image.is_absolute() ? a.image : annotation.parent_path() / a.image;
+  LoadedFace out;
+  out.doc.image_path = photo.lexically_normal();
+  out.doc.image = load_image(out.doc.image_path);
+  out.doc.annotation_path = annotation;
+  out.points = a.points;
+  out.doc.saved_points = a.points;
+  const fs::path autosave = autosave_path_for(annotation);
+  if (newer_than(autosave, annotation)) out.autosave = autosave;
+  return out;
+}
+
+void save_face_annotation(const fs::path& annotation, const fs::path& image, const Shape& points) {
+  Annotation a;
+  a.points = points;
+  const fs::path rel = image.lexically_relative(annotation.parent_path());
+  a.image = rel.empty() ? image : rel;
+  write_annotation(annotation, a);
+}
+
+Shape import_points(const fs::path& path, const Schema& schema) {
+  if (lower_ext(path) == ".json") {
+    Annotation a = read_annotation(path, schema);
+    check_point_count(a.points, schema, path);
+    return a.points;
+  }
+  return read_fcp30(path, schema);
+}
+
+}  // namespace mien::gui

@@ -1,0 +1,45 @@
+#pragma once
+// An ImGui file browser (no native dialogs: they need a desktop portal and cannot be
+// driven under Xvfb). One instance, opened by commands, drawn every frame.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mien::gui {
+
+class FileDialog {
+ public:
+  enum class Mode { open, save, folder };
+  using Accept = std::function<void(const std::filesystem::path&)>;
+
+  /// Opens the dialog. `extensions` filter the listing (".png", ".json"; empty = all);
+  /// `suggested` is the file name pre-filled in save mode.
+  void open(std::string title, Mode mode, std::vector<std::string> extensions,
+            std::filesystem::path start_dir, Accept on_accept, std::string suggested = {});
+  void draw();
+  bool is_open() const { return visible_; }
+
+ private:
+  void refresh();
+  void accept(const std::filesystem::path& p);
+
+  struct Entry {
+    std::string name;
+    bool directory = false;
+  };
+  bool visible_ = false;
+  bool just_opened_ = false;
+  std::string title_;
+  Mode mode_ = Mode::open;
+  std::vector<std::string> extensions_;
+  std::filesystem::path dir_;
+  std::vector<Entry> entries_;
+  std::string error_;
+  char name_[512] = {};
+  char dir_text_[1024] = {};
+  Accept on_accept_;
+};
+
+}  // namespace mien::gui

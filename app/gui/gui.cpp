@@ -1,0 +1,132 @@
+// run_app: the window, the GL context, Dear ImGui, and the event loop. The loop waits
+// for events when nothing moves, so an idle window uses no CPU.
+#include "gui/gui.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "gl/gl_loader.h"
+#include "gui/app.h"
+#include "mien/error.h"
+
+namespace mien::gui {
+namespace {
+
+std::vector<std::string> g_dropped;  // filled by the GLFW drop callback, drained each frame
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "mien: GLFW error %d: %s\n", code, text); }
+
+void on_close(GLFWwindow* window) {
+  // Closing is decided by the app (it may ask about unsaved work).
+  glfwSetWindowShouldClose(window, GLFW_FALSE);
+  if (auto* app = static_cast<App*>(glfwGetWindowUserPointer(window))) app->on_close_requested();
+}
+
+}  // namespace
+
+int run_app(const std::vector<std::string>& args) {
+  AppOptions options;
+  try {
+    options = parse_app_options(args);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "mien: %s\n", e.what());
+    return 2;
+  }
+  if (options.help) {
+    std::printf("%s", app_usage().c_str());
+    return 0;
+  }
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "mien: cannot start the desktop app (no display?). Headless commands: mien --help\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(options.window_width, options.window_height, "mien", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "mien: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  int code = 0;
+  try {
+    gl::load_gl_functions(glfwGetProcAddress);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // layout is fixed by the app, not remembered
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+    {
+      App app(std::move(options), window);
+      glfwSetWindowUserPointer(window, &app);
+      glfwSetDropCallback(window, on_drop);
+      glfwSetWindowCloseCallback(window, on_close);
+      std::string title;
+      int idle_frames = 0;
+      while (!app.should_exit()) {
+        // Keep drawing a few frames after the last event so ImGui settles (hover,
+        // popups), then sleep until something happens.
+        if (app.busy() || idle_frames < 3) glfwPollEvents();
+        else glfwWaitEventsTimeout(0.5);
+        if (!g_dropped.empty()) {
+          app.on_drop(g_dropped);
+          g_dropped.clear();
+          idle_frames = 0;
+        }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const ImGuiIO& io = ImGui::GetIO();
+        const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+                           ImGui::IsAnyMouseDown() || io.InputQueueCharacters.Size > 0;
+        idle_frames = input ? 0 : idle_frames + 1;
+        app.frame();
+        ImGui::Render();
+        int fb_w = 0, fb_h = 0;
+        glfwGetFramebufferSize(window, &fb_w, &fb_h);
+        glViewport(0, 0, fb_w, fb_h);
+        glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        app.after_render(fb_w, fb_h);
+        glfwSwapBuffers(window);
+        if (std::string t = app.title(); t != title) {
+          glfwSetWindowTitle(window, t.c_str());
+          title = t;
+        }
+      }
+      glfwSetWindowUserPointer(window, nullptr);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mien: %s\n", e.what());
+    code = 1;
+  }
+  if (ImGui::GetCurrentContext()) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return code;
+}
+
+}  // namespace mien::gui

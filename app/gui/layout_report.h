@@ -1,0 +1,42 @@
+#pragma once
+// --print-layout FILE: the app writes where things are on screen (window coordinates,
+// the same as X11 window coordinates for xdotool): each image view's mapping from
+// image pixels to the window, and the rectangles of named widgets. Scripts and the GUI
+// test compute their clicks from it and then drive the real UI; nothing in the app
+// behaves differently when it is on. Rewritten (atomically) only when it changes.
+
+#include <map>
+#include <string>
+
+#include <imgui.h>
+
+#include "gui/image_view.h"
+
+namespace mien::gui {
+
+class LayoutReport {
+ public:
+  explicit LayoutReport(std::string path = {}) : path_(std::move(path)) {}
+  bool enabled() const { return !path_.empty(); }
+
+  /// Records an image view by name ("annotate", "neutral", "synthesized", "teach").
+  void view(const std::string& name, const ImageView& v);
+  /// Records the last ImGui item's rectangle under `name`.
+  void item(const std::string& name);
+  void value(const std::string& name, double v) { values_[name] = v; }
+  void text(const std::string& name, const std::string& v) { texts_[name] = v; }
+
+  /// Writes the file when it differs from the last write; clears for the next frame.
+  void end_frame(int window_w, int window_h);
+
+ private:
+  struct Rect { float x, y, w, h; };
+  std::string path_;
+  std::map<std::string, ImageView> views_;
+  std::map<std::string, Rect> items_;
+  std::map<std::string, double> values_;
+  std::map<std::string, std::string> texts_;
+  std::string last_written_;
+};
+
+}  // namespace mien::gui

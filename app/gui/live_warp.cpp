@@ -1,0 +1,76 @@
+#include "gui/live_warp.h"
+
+#include <chrono>
+
+#include "mien/error.h"
+
+namespace mien::gui {
+
+void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face) {
+  if (image_revision_ == face.image_revision || !face.has_image()) return;
+  mesh_valid_ = false;
+  valid_ = false;
+  image_revision_ = -1;
+  renderer.set_source(face.image);
+  image_revision_ = face.image_revision;
+}
+
+bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, const Shape& neutral,
+                      const ModelSlot& model, const EmotionVector& emotion, bool finish) {
+  warped_this_frame_ = false;
+  if (!face.has_image()) {
+    problem_ = "no photo open";
+    return false;
+  }
+  const bool complete = face.has_image() && neutral.size() == Schema::fcp30().size();
+  if (!complete) {
+    problem_ = "the face has " + std::to_string(neutral.size()) + " of " +
+               std::to_string(Schema::fcp30().size()) + " points: finish it in Annotate";
+    valid_ = false;
+    return false;
+  }
+  if (!model.model) {
+    problem_ = "no model: train one in Train or load one (File > Open)";
+    valid_ = false;
+    return false;
+  }
+  try {
+    ensure_source(renderer, face);
+  } catch (const std::exception& e) {
+    problem_ = e.what();
+    return false;
+  }
+  const bool new_mesh = !mesh_valid_ || neutral != mesh_neutral_;
+  const bool new_output = new_mesh || !valid_ || model.revision != model_revision_ || emotion != emotion_;
+  if (!new_output) return true;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (new_mesh) {
+      mesh_valid_ = false;
+      mesh_ = build_face_mesh(neutral, face.image.width, face.image.height);
+      renderer.set_mesh(mesh_.vertices, mesh_.triangles);
+      mesh_neutral_ = neutral;
+      mesh_valid_ = true;
+    }
+    synthesized_ = model.model->synthesize(neutral, emotion);
+    moved_ = moved_vertices(mesh_, synthesized_);
+    foldovers_ = find_foldovers(mesh_.triangles, mesh_.vertices, moved_);
+    renderer.set_destination(moved_);
+    renderer.render();
+    if (finish) renderer.finish();
+  } catch (const std::exception& e) {
+    problem_ = e.what();
+    valid_ = false;
+    return false;
+  }
+  model_revision_ = model.revision;
+  emotion_ = emotion;
+  valid_ = true;
+  problem_.clear();
+  warped_this_frame_ = true;
+  warp_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+
+}  // namespace mien::gui

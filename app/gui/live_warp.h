@@ -1,0 +1,56 @@
+#pragma once
+// The per-frame pipeline of the Mix and Teach views: sliders -> model -> synthesized
+// FCPs (pixels) -> mesh vertices -> GPU warp. Work is skipped when nothing it depends
+// on changed, so an idle window costs nothing and a slider drag costs one model
+// evaluation and one warp per frame. Problems (incomplete face, degenerate frame,
+// duplicate points) become a message, never an exception.
+
+#include <string>
+#include <vector>
+
+#include "gl/warp_renderer.h"
+#include "gui/app_state.h"
+#include "mien/mesh.h"
+
+namespace mien::gui {
+
+class LiveWarp {
+ public:
+  /// Updates the renderer for `emotion`. True when a warp result matching the inputs
+  /// is ready (then synthesized()/mesh()/moved() describe it). `finish` waits for the
+  /// GPU so warp_ms() measures the whole warp (--stats).
+  bool update(gl::WarpRenderer& renderer, const FaceDocument& face, const Shape& neutral,
+              const ModelSlot& model, const EmotionVector& emotion, bool finish);
+
+  /// Uploads the face's photo when it changed since the last call (GlUnavailable on failure).
+  void ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face);
+  bool has_source(const FaceDocument& face) const { return face.has_image() && image_revision_ == face.image_revision; }
+
+  /// Forces a rebuild on the next update (e.g. a new GL renderer).
+  void invalidate() { valid_ = false; image_revision_ = -1; }
+
+  const Shape& synthesized() const { return synthesized_; }
+  const Mesh& mesh() const { return mesh_; }
+  const std::vector<Vec2>& moved() const { return moved_; }
+  const std::vector<int>& foldovers() const { return foldovers_; }
+  const std::string& problem() const { return problem_; }
+  double warp_ms() const { return warp_ms_; }
+  bool warped_this_frame() const { return warped_this_frame_; }
+
+ private:
+  int image_revision_ = -1;
+  Shape mesh_neutral_;
+  int model_revision_ = -1;
+  EmotionVector emotion_{};
+  bool valid_ = false;
+  bool mesh_valid_ = false;
+  Shape synthesized_;
+  Mesh mesh_;
+  std::vector<Vec2> moved_;
+  std::vector<int> foldovers_;
+  std::string problem_;
+  double warp_ms_ = 0.0;
+  bool warped_this_frame_ = false;
+};
+
+}  // namespace mien::gui

@@ -1,0 +1,184 @@
+// Mix: six emotion sliders (paper order) drive the model, the FCPs and the GPU warp
+// every frame; neutral and synthesized side by side or toggled; Figure 2 presets;
+// overlays; an animation from neutral to the sliders; PNG / PNG-sequence export.
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "gl/overlay_renderer.h"
+#include "gui/app.h"
+#include "gui/presets.h"
+
+namespace mien::gui {
+
+EmotionVector MixPanel::shown_emotion(const App& app) {
+  EmotionVector e = app.s.edit.mix;
+  if (app.s.mix.playing)
+    for (double& v : e) v *= app.s.mix.play_t;
+  return e;
+}
+
+void MixPanel::draw_side(App& app) {
+  AppState& s = app.s;
+  ImGui::TextUnformatted("Mix");
+  ImGui::Separator();
+  ImGui::Text("Model: %s", s.model.model ? s.model.label.c_str() : "(none)");
+  if (s.model.model) ImGui::TextDisabled("kind %s", s.model.model->kind().c_str());
+  if (ImGui::Button("Load model...")) app.commands.run("model.load");
+  ImGui::Spacing();
+  for (std::size_t i = 0; i < kEmotionCount; ++i) {
+    const std::string name(kEmotionNames[i]);
+    const double lo = 0.0, hi = 1.0;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
+    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
+    app.undo_guard("slider " + name);
+    app.layout.item("mix.slider." + name);
+  }
+  if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
+  app.layout.item("mix.reset");
+  ImGui::SameLine();
+  if (ImGui::Button(s.mix.playing ? "Playing..." : "Play (P)")) app.commands.run("mix.play");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  float seconds = static_cast<float>(s.mix.play_seconds);
+  if (ImGui::SliderFloat("s", &seconds, 0.3f, 5.0f, "%.1f s")) s.mix.play_seconds = seconds;
+
+  if (ImGui::CollapsingHeader("Presets (paper Figure 2)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int column = 0;
+    for (const Preset& p : figure2_presets()) {
+      if (p.id == "happy-1.0" || p.id == "happy+sad") column = 0;
+      if (column > 0) ImGui::SameLine();
+      if (ImGui::SmallButton(p.id.c_str())) app.commands.run("mix.preset." + p.id);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.label.c_str());
+      column = (column + 1) % 3;
+    }
+  }
+  if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int layout = static_cast<int>(s.mix.layout);
+    ImGui::RadioButton("side by side", &layout, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("synthesized", &layout, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("neutral", &layout, 2);
+    s.mix.layout = static_cast<MixLayout>(layout);
+    ImGui::Checkbox("points", &s.mix.show_points);
+    ImGui::SameLine();
+    ImGui::Checkbox("mesh", &s.mix.show_mesh);
+    ImGui::SameLine();
+    ImGui::Checkbox("arrows", &s.mix.show_arrows);
+    ImGui::SameLine();
+    ImGui::Checkbox("fold-overs", &s.mix.show_foldovers);
+  }
+  if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::Button("Frame as PNG...")) app.commands.run("mix.export-frame");
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderInt("frames", &s.mix.export_frames, 2, 120);
+    ImGui::SameLine();
+    if (ImGui::Button("Animation...")) app.commands.run("mix.export-animation");
+    if (app.ffmpeg_available) ImGui::TextDisabled("PNG sequence + animation.gif (ffmpeg)");
+    else ImGui::TextWrapped("PNG sequence only: ffmpeg is not on PATH, so no GIF or video "
+                            "(Debian: apt install ffmpeg).");
+  }
+  ImGui::Separator();
+  if (!app.live.problem().empty()) ImGui::TextWrapped("Cannot synthesize: %s", app.live.problem().c_str());
+  else if (!app.live.foldovers().empty())
+    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%zu fold-over triangle(s) (shown red)", app.live.foldovers().size());
+  else ImGui::TextDisabled("no fold-overs");
+}
+
+void MixPanel::draw_main(App& app, ImVec2 size) {
+  AppState& s = app.s;
+  if (!s.face.has_image()) {
+    ImGui::TextWrapped("Open a photo with File > Open or drop one here.");
+    return;
+  }
+  const EmotionVector emotion = shown_emotion(app);
+  const bool ok = app.live.update(*app.warp, s.face, s.edit.points, s.model, emotion, s.options.stats);
+  const int w = s.face.image.width, h = s.face.image.height;
+  const float label_h = ImGui::GetTextLineHeightWithSpacing();
+  const bool both = s.mix.layout == MixLayout::side_by_side;
+  const bool show_neutral = both || s.mix.layout == MixLayout::neutral;
+  const bool show_synth = both || s.mix.layout == MixLayout::synthesized;
+  const float panel_w = both ? (size.x - ImGui::GetStyle().ItemSpacing.x) * 0.5f : size.x;
+  const ImVec2 panel_size(panel_w, size.y - label_h);
+
+  gl::OverlayOptions options;
+  options.show_points = s.mix.show_points;
+  options.show_edges = s.mix.show_mesh;
+  options.show_arrows = s.mix.show_arrows;
+  options.show_highlighted = s.mix.show_foldovers;
+
+  bool neutral_hovered = false, synth_hovered = false;
+  if (show_neutral) {
+    ImGui::BeginGroup();
+    ImGui::TextUnformatted("neutral");
+    neutral_hovered = neutral.place("##neutral", panel_size, w, h);
+    if (both) neutral.view.navigate(neutral_hovered);
+    else neutral.view.navigate(neutral_hovered);
+    app.layout.view("neutral", neutral.view);
+    try {
+      app.live.ensure_source(*app.warp, s.face);
+      neutral.compose([&](const gl::ViewTransform& t) {
+        app.warp->draw_source(t, neutral.view.scale < 1.0f);
+        gl::OverlayScene scene;
+        scene.points = s.edit.points;
+        gl::OverlayOptions o = options;
+        o.show_edges = s.mix.show_mesh && ok;
+        if (o.show_edges) {
+          scene.mesh_vertices = app.live.mesh().vertices;
+          scene.triangles = app.live.mesh().triangles;
+        }
+        o.show_arrows = false;
+        app.overlay->draw(scene, o, t);
+      });
+    } catch (const std::exception& e) {
+      s.messages.error(e.what());
+    }
+    ImGui::EndGroup();
+    if (both) ImGui::SameLine();
+  }
+  if (show_synth) {
+    ImGui::BeginGroup();
+    ImGui::Text("synthesized: %s", format_emotion(emotion).c_str());
+    synth_hovered = synthesized.place("##synthesized", panel_size, w, h);
+    synthesized.view.navigate(synth_hovered);
+    app.layout.view("synthesized", synthesized.view);
+    try {
+      synthesized.compose([&](const gl::ViewTransform& t) {
+        if (!ok) {
+          if (app.live.has_source(s.face)) app.warp->draw_source(t, synthesized.view.scale < 1.0f);
+          return;
+        }
+        app.warp->draw_result(t, synthesized.view.scale < 1.0f);
+        gl::OverlayScene scene;
+        scene.points = app.live.synthesized();
+        scene.mesh_vertices = app.live.moved();
+        scene.triangles = app.live.mesh().triangles;
+        scene.highlighted_triangles = app.live.foldovers();
+        scene.arrow_from = s.edit.points;
+        scene.arrow_to = app.live.synthesized();
+        app.overlay->draw(scene, options, t);
+      });
+    } catch (const std::exception& e) {
+      s.messages.error(e.what());
+    }
+    if (!ok) {
+      const ImVec2 at(synthesized.view.viewport_min.x + 12, synthesized.view.viewport_min.y + 12);
+      ImGui::GetWindowDrawList()->AddText(at, IM_COL32(255, 180, 120, 255), app.live.problem().c_str());
+    }
+    ImGui::EndGroup();
+  }
+  // Side by side, one zoom and pan serve both images: the one being navigated leads.
+  if (both) {
+    if (neutral_hovered) {
+      synthesized.view.scale = neutral.view.scale;
+      synthesized.view.offset = neutral.view.offset;
+    } else {
+      neutral.view.scale = synthesized.view.scale;
+      neutral.view.offset = synthesized.view.offset;
+    }
+  }
+}
+
+}  // namespace mien::gui

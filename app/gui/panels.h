@@ -1,0 +1,62 @@
+#pragma once
+// The four jobs of the window, each a small struct with a side panel (tools) and a
+// main area (images). They edit the app only through App's helpers and commands.
+
+#include <string>
+
+#include <imgui.h>
+
+#include "gui/image_panel.h"
+#include "mien/types.h"
+
+namespace mien::gui {
+
+class App;
+
+/// Guided placement of the FCPs on the open photo.
+struct AnnotatePanel {
+  ImagePanel image;
+  int press_point = -1;       ///< point under the cursor when the left button went down
+  ImVec2 press_pos{0, 0};
+  bool pressed = false;
+  bool dragging = false;
+  Vec2 drag_grab{0, 0};       ///< point minus cursor (image pixels) at grab time
+  void draw_side(App& app);
+  void draw_main(App& app, ImVec2 size);
+};
+
+/// Training set: subjects, photos, labels; training and model files.
+struct TrainPanel {
+  int kind_index = 1;
+  bool automatic_sigma = false;
+  float sigma = 1.0f;
+  std::string last_error;
+  /// Trains on the open set; `kind` overrides the chosen kind when non-empty.
+  /// Problems are shown as messages.
+  void train(App& app, const std::string& kind);
+  void draw_side(App& app);
+  void draw_main(App& app, ImVec2 size);
+};
+
+/// Six sliders, presets, neutral | synthesized, overlays, animation, export.
+struct MixPanel {
+  ImagePanel neutral;
+  ImagePanel synthesized;
+  void draw_side(App& app);
+  void draw_main(App& app, ImVec2 size);
+  /// The emotion currently shown (sliders scaled by the animation).
+  static EmotionVector shown_emotion(const App& app);
+};
+
+/// The face frame on the image and each training sample's contribution.
+struct TeachPanel {
+  ImagePanel image;
+  bool show_synthesized = true;
+  void draw_side(App& app);
+  void draw_main(App& app, ImVec2 size);
+};
+
+/// The schematic face of the guided placement, `next` lit. Size in screen points.
+void draw_schematic_face(const App& app, int next, ImVec2 size);
+
+}  // namespace mien::gui

@@ -1,0 +1,292 @@
+// Train: the training set (subjects, each a neutral photo and expressive photos with
+// an emotion vector), completeness per photo, training with the paper's sigma guidance,
+// and the training report. Errors from the core are messages here, never crashes.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <imgui.h>
+
+#include "gui/app.h"
+#include "gui/documents.h"
+#include "mien/error.h"
+#include "mien/rbf.h"
+
+namespace mien::gui {
+namespace fs = std::filesystem;
+namespace {
+
+const ImVec4 kGood(0.4f, 1.0f, 0.5f, 1.0f);
+const ImVec4 kBad(1.0f, 0.55f, 0.4f, 1.0f);
+
+/// Min/max distance between the distinct emotion vectors of the samples (the paper's
+/// range for sigma), or nothing for fewer than two distinct inputs.
+std::optional<std::pair<double, double>> sample_distance_range(const std::vector<TrainingSample>& samples) {
+  std::vector<EmotionVector> distinct;
+  for (const auto& s : samples)
+    if (std::find(distinct.begin(), distinct.end(), s.emotion) == distinct.end()) distinct.push_back(s.emotion);
+  if (distinct.size() < 2) return std::nullopt;
+  Eigen::MatrixXd inputs(static_cast<Eigen::Index>(distinct.size()), static_cast<Eigen::Index>(kEmotionCount));
+  for (std::size_t i = 0; i < distinct.size(); ++i)
+    for (std::size_t k = 0; k < kEmotionCount; ++k)
+      inputs(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = distinct[i][k];
+  return input_distance_range(inputs);
+}
+
+void completeness(const Annotation& a, std::size_t needed) {
+  const bool complete = a.points.size() == needed;
+  ImGui::TextColored(complete ? kGood : kBad, "%zu/%zu points", a.points.size(), needed);
+}
+
+std::string photo_name(const Annotation& a, const fs::path& annotation_path) {
+  if (!a.image.empty()) return a.image.filename().string();
+  if (!annotation_path.empty()) return annotation_path.filename().string();
+  return "(inline)";
+}
+
+void section(const char* title) {
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextUnformatted(title);
+}
+
+}  // namespace
+
+void TrainPanel::train(App& app, const std::string& kind_arg) {
+  AppState& s = app.s;
+  last_error.clear();
+  const std::vector<std::string> kinds = model_kinds();
+  try {
+    TrainOptions options;
+    options.kind = kind_arg.empty() ? kinds.at(static_cast<std::size_t>(std::clamp(kind_index, 0, static_cast<int>(kinds.size()) - 1)))
+                                    : kind_arg;
+    options.auto_sigma = automatic_sigma;
+    if (!automatic_sigma) options.sigma = static_cast<double>(sigma);
+    const auto samples = s.edit.training.training_samples(*s.schema);
+    TrainResult result = train_model(samples, options, s.training_doc.path.string());
+    app.new_model(std::move(result));
+    sigma = static_cast<float>(s.model.report->sigma);
+    s.messages.info("trained " + options.kind + " on " + std::to_string(s.model.samples) + " samples");
+  } catch (const std::exception& e) {
+    // DataError (duplicates, singular system, no samples) and anything else: shown, not thrown.
+    last_error = e.what();
+    s.messages.error(std::string("training failed: ") + e.what());
+  }
+}
+
+void TrainPanel::draw_side(App& app) {
+  AppState& s = app.s;
+  ImGui::TextUnformatted("Train");
+  ImGui::Separator();
+  if (!s.training_doc.loaded) {
+    ImGui::TextWrapped("No training set open.");
+    if (ImGui::Button("Open bundled training set")) app.commands.run("train.open-default");
+    if (ImGui::Button("Open training set...")) app.commands.run("train.open");
+    if (ImGui::Button("New training set")) app.commands.run("train.new");
+    ImGui::Separator();
+    if (ImGui::Button("Load model...")) app.commands.run("model.load");
+    return;
+  }
+  const TrainingSet& set = s.edit.training;
+  ImGui::TextWrapped("%s", set.description.empty() ? "(no description)" : set.description.c_str());
+  ImGui::TextDisabled("%s%s", s.training_doc.path.empty() ? "(not saved yet)" : s.training_doc.path.filename().string().c_str(),
+                      s.training_dirty() ? "  *unsaved*" : "");
+  std::size_t photos = 0;
+  for (const Subject& subject : set.subjects) photos += subject.expressive.size();
+  ImGui::Text("%zu subjects, %zu expressive photos, %zu derived samples", set.subjects.size(), photos, set.samples.size());
+  if (ImGui::Button("Save training set")) app.commands.run(s.training_doc.path.empty() ? "train.save-as" : "file.save");
+  ImGui::SameLine();
+  if (ImGui::Button("Save as...")) app.commands.run("train.save-as");
+
+  section("Model");
+  std::vector<TrainingSample> samples;
+  std::string sample_problem;
+  try {
+    samples = set.training_samples(*s.schema);
+  } catch (const std::exception& e) {
+    sample_problem = e.what();
+  }
+  const std::vector<std::string> kinds = model_kinds();
+  kind_index = std::clamp(kind_index, 0, static_cast<int>(kinds.size()) - 1);
+  if (ImGui::BeginCombo("kind", kinds[static_cast<std::size_t>(kind_index)].c_str())) {
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      if (ImGui::Selectable(kinds[i].c_str(), static_cast<int>(i) == kind_index)) {
+        kind_index = static_cast<int>(i);
+        if (auto paper = paper_sigma(kinds[i])) sigma = static_cast<float>(*paper);
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::Checkbox("automatic sigma (leave-one-out)", &automatic_sigma);
+  ImGui::BeginDisabled(automatic_sigma);
+  ImGui::SliderFloat("sigma", &sigma, 0.05f, 3.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+  ImGui::EndDisabled();
+  if (auto range = sample_distance_range(samples))
+    ImGui::TextWrapped("Paper: pick sigma between the min and max distance between inputs: %.3f .. %.3f", range->first,
+                       range->second);
+  if (auto paper = paper_sigma(kinds[static_cast<std::size_t>(kind_index)]))
+    ImGui::TextDisabled("paper's value for %s: %.2f", kinds[static_cast<std::size_t>(kind_index)].c_str(), *paper);
+  ImGui::Text("%zu usable samples", samples.size());
+  if (!sample_problem.empty()) ImGui::TextColored(kBad, "%s", sample_problem.c_str());
+  if (ImGui::Button("Train", ImVec2(120, 0))) train(app, "");
+  app.layout.item("train.run");
+  ImGui::SameLine();
+  if (ImGui::Button("Save model...")) app.commands.run("model.save");
+  ImGui::SameLine();
+  if (ImGui::Button("Load model...")) app.commands.run("model.load");
+  if (!last_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kBad);
+    ImGui::TextWrapped("%s", last_error.c_str());
+    ImGui::PopStyleColor();
+  }
+
+  section("Current model");
+  ImGui::Text("%s", s.model.model ? s.model.label.c_str() : "(none)");
+  if (s.model.report) {
+    const RbfTrainReport& r = *s.model.report;
+    ImGui::Text("samples        %zu", s.model.samples);
+    ImGui::Text("sigma          %.4f", r.sigma);
+    ImGui::Text("input distance %.4f .. %.4f", r.min_input_distance, r.max_input_distance);
+    ImGui::Text("training time  %.3f ms", r.seconds * 1000.0);
+    ImGui::Text("condition      %.3g", r.condition_number);
+    ImGui::Text("training error %.3g (max)", r.max_training_error);
+    for (const std::string& note : s.model.notes) ImGui::TextWrapped("- %s", note.c_str());
+  }
+}
+
+void TrainPanel::draw_main(App& app, ImVec2 size) {
+  AppState& s = app.s;
+  (void)size;
+  if (!s.training_doc.loaded) {
+    ImGui::TextWrapped(
+        "A training set holds subjects: each has a neutral photo and expressive photos, and each expressive photo "
+        "an emotion vector (six values, paper order). Open the bundled set (numbers only, no photos) or start a new "
+        "one and add your own photos.");
+    return;
+  }
+  TrainingSet& set = s.edit.training;
+  const std::size_t needed = s.schema->size();
+  ImGui::BeginChild("subjects", ImVec2(0, 0), false);
+  int remove_subject = -1;
+  for (std::size_t si = 0; si < set.subjects.size(); ++si) {
+    Subject& subject = set.subjects[si];
+    ImGui::PushID(static_cast<int>(si));
+    if (ImGui::CollapsingHeader(("Subject " + subject.id).c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::Text("neutral: %s", photo_name(subject.neutral, subject.neutral_path).c_str());
+      ImGui::SameLine();
+      completeness(subject.neutral, needed);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Annotate")) app.open_training_photo(static_cast<int>(si), -1);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Remove subject")) remove_subject = static_cast<int>(si);
+      int remove_entry = -1;
+      if (ImGui::BeginTable("expressive", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+        ImGui::TableSetupColumn("photo", ImGuiTableColumnFlags_WidthFixed, 170);
+        ImGui::TableSetupColumn("complete", ImGuiTableColumnFlags_WidthFixed, 150);
+        ImGui::TableSetupColumn("emotion", ImGuiTableColumnFlags_WidthStretch);
+        ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 130);
+        ImGui::TableHeadersRow();
+        for (std::size_t ei = 0; ei < subject.expressive.size(); ++ei) {
+          ExpressiveEntry& entry = subject.expressive[ei];
+          ImGui::PushID(static_cast<int>(ei));
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(photo_name(entry.annotation, entry.annotation_path).c_str());
+          ImGui::TableNextColumn();
+          completeness(entry.annotation, needed);
+          ImGui::SameLine();
+          ImGui::TextColored(entry.labelled ? kGood : kBad, entry.labelled ? "labelled" : "no label");
+          ImGui::TableNextColumn();
+          const float w = (ImGui::GetContentRegionAvail().x - 5 * ImGui::GetStyle().ItemSpacing.x) / 6.0f;
+          for (std::size_t k = 0; k < kEmotionCount; ++k) {
+            if (k > 0) ImGui::SameLine();
+            ImGui::SetNextItemWidth(w);
+            const double lo = 0.0, hi = 1.0;
+            const std::string label = "##" + std::string(kEmotionNames[k]);
+            const std::string format = std::string(kEmotionNames[k]).substr(0, 3) + " %.1f";
+            if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &entry.emotion[k], &lo, &hi, format.c_str())) {
+              entry.labelled = true;
+              app.training_changed();
+            }
+            app.undo_guard("label " + std::string(kEmotionNames[k]));
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(kEmotionNames[k]).c_str());
+          }
+          ImGui::TableNextColumn();
+          if (ImGui::SmallButton("Annotate")) app.open_training_photo(static_cast<int>(si), static_cast<int>(ei));
+          ImGui::SameLine();
+          if (ImGui::SmallButton("Remove")) remove_entry = static_cast<int>(ei);
+          ImGui::PopID();
+        }
+        ImGui::EndTable();
+      }
+      if (remove_entry >= 0) {
+        app.record("remove photo");
+        subject.expressive.erase(subject.expressive.begin() + remove_entry);
+        app.training_changed();
+      }
+      if (ImGui::Button("Add expressive photo...")) {
+        const int index = static_cast<int>(si);
+        app.dialog.open("Add expressive photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, app.dialog_dir(),
+                        [&app, index](const fs::path& photo) {
+                          try {
+                            LoadedFace face = load_face_from_photo(photo, *app.s.schema);  // validates the photo
+                            ExpressiveEntry entry;
+                            entry.annotation_path = face.doc.annotation_path;
+                            entry.annotation.points = face.points;
+                            entry.annotation.image = photo.filename();
+                            app.record("add expressive photo");
+                            app.s.edit.training.subjects[static_cast<std::size_t>(index)].expressive.push_back(entry);
+                            app.training_changed();
+                          } catch (const std::exception& e) {
+                            app.s.messages.error(e.what());
+                          }
+                        });
+      }
+    }
+    ImGui::PopID();
+  }
+  if (remove_subject >= 0) {
+    app.record("remove subject");
+    set.subjects.erase(set.subjects.begin() + remove_subject);
+    app.training_changed();
+  }
+  if (ImGui::Button("Add subject (neutral photo)...")) {
+    app.dialog.open("Add subject: neutral photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, app.dialog_dir(),
+                    [&app](const fs::path& photo) {
+                      try {
+                        LoadedFace face = load_face_from_photo(photo, *app.s.schema);
+                        Subject subject;
+                        subject.id = photo.stem().string();
+                        subject.neutral_path = face.doc.annotation_path;
+                        subject.neutral.points = face.points;
+                        subject.neutral.image = photo.filename();
+                        app.record("add subject");
+                        app.s.edit.training.subjects.push_back(subject);
+                        app.training_changed();
+                      } catch (const std::exception& e) {
+                        app.s.messages.error(e.what());
+                      }
+                    });
+  }
+  if (ImGui::CollapsingHeader(("Derived samples (" + std::to_string(set.samples.size()) + ")").c_str())) {
+    if (ImGui::BeginTable("samples", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn("emotion");
+      ImGui::TableSetupColumn("origin");
+      ImGui::TableSetupColumn("note");
+      ImGui::TableHeadersRow();
+      for (const DerivedSample& d : set.samples) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(format_emotion(d.emotion).c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(d.origin.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(d.note.c_str());
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace mien::gui

@@ -1,0 +1,333 @@
+#include "mien/annotation.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "mien/error.h"
+#include "mien/paths.h"
+#include "annotation_json.h"
+#include "text_parsing.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace mien {
+namespace {
+
+constexpr std::size_t kFcp30Count = 30;
+constexpr std::size_t kIbug68Count = 68;
+constexpr std::size_t kFrl189Count = 189;
+
+// .pts files put pixel centres at integers; mien puts them at +0.5. The conversion
+// happens in read_pts and write_pts only.
+constexpr double kPtsToMienOffset = 0.5;
+
+PointLayout layout_of_count(std::size_t n) {
+  switch (n) {
+    case kFcp30Count: return PointLayout::fcp30;
+    case kIbug68Count: return PointLayout::ibug68;
+    case kFrl189Count: return PointLayout::frl189;
+    default: return PointLayout::other;
+  }
+}
+
+const char* layout_name(PointLayout layout) {
+  switch (layout) {
+    case PointLayout::fcp30: return "fcp30";
+    case PointLayout::ibug68: return "ibug68";
+    case PointLayout::frl189: return "frl189";
+    case PointLayout::other: break;
+  }
+  return "none";
+}
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::string quoted(std::string_view s) {
+  constexpr std::size_t kMaxShown = 40;
+  std::string out(s.substr(0, kMaxShown));
+  if (s.size() > kMaxShown) out += "...";
+  return "'" + out + "'";
+}
+
+[[noreturn]] void fail_line(const fs::path& path, std::size_t line_number, const std::string& problem) {
+  throw FileError(path.string(), "line " + std::to_string(line_number) + ": " + problem);
+}
+
+/// A line holding exactly "x y" (spaces or tabs), finite. line_number is 1-based.
+Vec2 parse_xy_line(const fs::path& path, std::size_t line_number, std::string_view line) {
+  const auto tokens = detail::split_ws(line);
+  if (tokens.size() != 2)
+    fail_line(path, line_number, "expected 2 numbers, got " + quoted(detail::trim(line)));
+  double v[2];
+  for (int k = 0; k < 2; ++k) {
+    if (!detail::parse_double(tokens[static_cast<std::size_t>(k)], v[k]))
+      fail_line(path, line_number, "expected 2 numbers, got " + quoted(detail::trim(line)));
+    if (!std::isfinite(v[k])) fail_line(path, line_number, "non-finite coordinate " + quoted(tokens[static_cast<std::size_t>(k)]));
+  }
+  return {v[0], v[1]};
+}
+
+// ---- .pts -------------------------------------------------------------------------
+
+Shape read_pts(const fs::path& path, const std::string& text) {
+  const auto lines = detail::split_lines(text);
+  long declared = -1;
+  std::size_t i = 0;
+  // Header: "key: value" lines up to the opening brace.
+  for (; i < lines.size(); ++i) {
+    const std::string_view line = detail::trim(lines[i]);
+    if (line.empty()) continue;
+    if (line == "{") break;
+    const auto colon = line.find(':');
+    if (colon == std::string_view::npos) fail_line(path, i + 1, "expected 'key: value' or '{', got " + quoted(line));
+    const std::string_view key = detail::trim(line.substr(0, colon));
+    const std::string_view value = detail::trim(line.substr(colon + 1));
+    if (key == "n_points") {
+      if (!detail::parse_int(value, declared) || declared < 0)
+        fail_line(path, i + 1, "n_points must be a non-negative integer, got " + quoted(value));
+    }
+  }
+  if (i == lines.size()) throw FileError(path.string(), "no '{' opening the point list");
+  if (declared < 0) throw FileError(path.string(), "the header has no n_points line");
+  Shape points;
+  for (++i; i < lines.size(); ++i) {
+    const std::string_view line = detail::trim(lines[i]);
+    if (line.empty()) continue;
+    if (line == "}") break;
+    const Vec2 p = parse_xy_line(path, i + 1, line);
+    points.emplace_back(p.x + kPtsToMienOffset, p.y + kPtsToMienOffset);
+  }
+  if (i == lines.size()) throw FileError(path.string(), "no '}' closing the point list (truncated file?)");
+  if (points.size() != static_cast<std::size_t>(declared))
+    throw FileError(path.string(), "header says n_points: " + std::to_string(declared) + " but the file lists " +
+                                       std::to_string(points.size()) + " points");
+  return points;
+}
+
+std::string write_pts(const Shape& points) {
+  std::string out = "version: 1\nn_points: " + std::to_string(points.size()) + "\n{\n";
+  for (Vec2 p : points)
+    out += detail::format_double(p.x - kPtsToMienOffset) + " " + detail::format_double(p.y - kPtsToMienOffset) + "\n";
+  out += "}\n";
+  return out;
+}
+
+// ---- .tem -------------------------------------------------------------------------
+
+PointSet read_tem(const fs::path& path, const std::string& text) {
+  // Line-oriented: the first line is the count, then one "x<TAB>y" per point, then
+  // the line definitions, which are kept as they are (including their line breaks).
+  std::size_t pos = 0;
+  std::size_t line_number = 0;
+  auto next_line = [&](std::string_view& line) {
+    if (pos >= text.size()) return false;
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    line = std::string_view(text).substr(pos, end - pos);
+    pos = std::min(end + 1, text.size());
+    ++line_number;
+    return true;
+  };
+  std::string_view line;
+  if (!next_line(line)) throw FileError(path.string(), "file is empty");
+  long declared = -1;
+  if (!detail::parse_int(detail::trim(line), declared) || declared < 0)
+    fail_line(path, 1, "expected the point count, got " + quoted(detail::trim(line)));
+  PointSet set;
+  for (long k = 0; k < declared; ++k) {
+    if (!next_line(line))
+      throw FileError(path.string(), "header says " + std::to_string(declared) + " points but the file ends after " +
+                                         std::to_string(k));
+    set.points.push_back(parse_xy_line(path, line_number, line));
+  }
+  set.tem_lines = text.substr(pos);
+  set.layout = layout_of_count(set.points.size());
+  return set;
+}
+
+std::string write_tem(const Shape& points, const std::string& tem_lines) {
+  std::string out = std::to_string(points.size()) + "\n";
+  for (Vec2 p : points) out += detail::format_double(p.x) + "\t" + detail::format_double(p.y) + "\n";
+  // Without line definitions from a file we read, say "no lines" so that
+  // Psychomorph/WebMorph still find a well-formed trailer.
+  out += tem_lines.empty() ? std::string("0\n") : tem_lines;
+  return out;
+}
+
+// ---- mien JSON -------------------------------------------------------------------
+
+struct JsonPoints {
+  Shape points;
+  std::string schema;
+  fs::path image;
+};
+
+JsonPoints read_json_points(const fs::path& path, const std::string& text) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw FileError(path.string(), std::string("invalid JSON (truncated file?): ") + e.what());
+  }
+  detail::AnnotationJson a = detail::annotation_from_json(doc, path.string(), "", true);
+  return {std::move(a.annotation.points), std::move(a.schema), std::move(a.annotation.image)};
+}
+
+std::string write_json_points(const Shape& points, const std::string& schema, const fs::path& image) {
+  return detail::annotation_json_text(detail::annotation_to_json(points, schema, image));
+}
+
+void check_finite(const fs::path& path, const Shape& points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y))
+      throw FileError(path.string(), "cannot write: point " + std::to_string(i) + " has a non-finite coordinate");
+}
+
+}  // namespace
+
+PointSet read_point_file(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".json" && ext != ".pts" && ext != ".tem")
+    throw FileError(path.string(), "unknown point file extension '" + ext + "' (expected .json, .pts or .tem)");
+  const std::string text = read_file(path);
+  PointSet set;
+  if (ext == ".tem") return read_tem(path, text);
+  set.points = ext == ".pts" ? read_pts(path, text) : read_json_points(path, text).points;
+  set.layout = layout_of_count(set.points.size());
+  return set;
+}
+
+Shape map_to_fcp30(const Shape& points, PointLayout layout, const Schema& schema) {
+  const std::size_t expected = layout == PointLayout::ibug68   ? kIbug68Count
+                               : layout == PointLayout::frl189 ? kFrl189Count
+                                                               : schema.size();
+  if (layout == PointLayout::other || points.size() != expected)
+    throw DataError(std::string("map to FCP30: layout ") + layout_name(layout) + " needs " +
+                    std::to_string(expected) + " points, got " + std::to_string(points.size()));
+  if (layout == PointLayout::fcp30) return points;
+  Shape out;
+  out.reserve(schema.size());
+  for (const SchemaPoint& sp : schema.points()) {
+    const std::vector<int>& sources = layout == PointLayout::ibug68 ? sp.ibug68 : sp.frl189;
+    Vec2 sum{0.0, 0.0};
+    for (int s : sources) sum += points[static_cast<std::size_t>(s)];
+    out.push_back(sum / static_cast<double>(sources.size()));
+  }
+  return out;
+}
+
+Shape read_fcp30(const fs::path& path, const Schema& schema) {
+  const PointSet set = read_point_file(path);
+  if (set.points.size() != schema.size() && set.layout != PointLayout::ibug68 && set.layout != PointLayout::frl189)
+    throw FileError(path.string(), "has " + std::to_string(set.points.size()) + " points; expected " +
+                                       std::to_string(schema.size()) + " (FCP30), 68 (iBUG) or 189 (FRL)");
+  const PointLayout layout = set.points.size() == schema.size() ? PointLayout::fcp30 : set.layout;
+  return map_to_fcp30(set.points, layout, schema);
+}
+
+void write_point_file(const fs::path& path, const Shape& points, const std::string& tem_lines) {
+  const std::string ext = lower_extension(path);
+  check_finite(path, points);
+  std::string text;
+  if (ext == ".pts") text = write_pts(points);
+  else if (ext == ".tem") text = write_tem(points, tem_lines);
+  else if (ext == ".json") text = write_json_points(points, layout_name(layout_of_count(points.size())), {});
+  else throw FileError(path.string(), "unknown point file extension '" + ext + "' (expected .json, .pts or .tem)");
+  write_file_atomically(path, text);
+}
+
+Annotation read_annotation(const fs::path& path, const Schema& schema) {
+  if (lower_extension(path) != ".json") return Annotation{read_fcp30(path, schema), {}};
+  JsonPoints j = read_json_points(path, read_file(path));
+  if (!j.schema.empty() && j.schema != schema.name())
+    throw FileError(path.string(), "annotation uses schema \"" + j.schema + "\", expected \"" + schema.name() + "\"");
+  if (j.points.size() > schema.size())
+    throw FileError(path.string(), "has " + std::to_string(j.points.size()) + " points; the " + schema.name() +
+                                       " schema has " + std::to_string(schema.size()));
+  return Annotation{std::move(j.points), std::move(j.image)};
+}
+
+void write_annotation(const fs::path& path, const Annotation& a) {
+  if (lower_extension(path) != ".json") {
+    write_point_file(path, a.points);
+    return;
+  }
+  check_finite(path, a.points);
+  write_file_atomically(path, write_json_points(a.points, Schema::fcp30().name(), a.image));
+}
+
+}  // namespace mien
+
+namespace mien::detail {
+
+AnnotationJson annotation_from_json(const json& doc, const std::string& file, const std::string& where,
+                                    bool require_header) {
+  const std::string prefix = where.empty() ? std::string() : where + ": ";
+  auto fail = [&](const std::string& problem) -> void { throw FileError(file, prefix + problem); };
+  if (!doc.is_object()) fail("expected a JSON object (an annotation)");
+  if (require_header || doc.contains("format")) {
+    if (!doc.contains("format") || !doc["format"].is_string() || doc["format"].get<std::string>() != "mien-annotation")
+      fail("\"format\" is not \"mien-annotation\"");
+  }
+  if (require_header || doc.contains("version")) {
+    if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
+      fail("unsupported or missing \"version\" (this build reads version 1)");
+  }
+  AnnotationJson out;
+  if (doc.contains("schema")) {
+    if (!doc["schema"].is_string()) fail("\"schema\" must be a string");
+    out.schema = doc["schema"].get<std::string>();
+  }
+  if (doc.contains("image") && !doc["image"].is_null()) {
+    if (!doc["image"].is_string()) fail("\"image\" must be a string");
+    out.annotation.image = doc["image"].get<std::string>();
+  }
+  if (!doc.contains("points") || !doc["points"].is_array()) fail("\"points\" must be a list");
+  const json& pts = doc["points"];
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const json& p = pts[i];
+    // JSON has no NaN: writers turn it into null, which lands here.
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      fail("points[" + std::to_string(i) + "]: expected [x, y] with two numbers, got " + p.dump());
+    const Vec2 v{p[0].get<double>(), p[1].get<double>()};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) fail("points[" + std::to_string(i) + "]: non-finite coordinate");
+    out.annotation.points.push_back(v);
+  }
+  if (doc.contains("placed")) {
+    if (!doc["placed"].is_number_unsigned() || doc["placed"].get<std::size_t>() != out.annotation.points.size())
+      fail("\"placed\" is " + doc["placed"].dump() + " but \"points\" holds " +
+           std::to_string(out.annotation.points.size()) + " points");
+  }
+  return out;
+}
+
+nlohmann::ordered_json annotation_to_json(const Shape& points, const std::string& schema, const fs::path& image) {
+  nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+  for (Vec2 p : points) pts.push_back({p.x, p.y});
+  return {{"format", "mien-annotation"}, {"version", 1}, {"schema", schema},
+          {"image", image.generic_string()}, {"placed", points.size()}, {"points", pts}};
+}
+
+std::string annotation_json_text(const nlohmann::ordered_json& doc) {
+  // nlohmann prints doubles with the shortest text that reads back exactly.
+  std::string out = "{\n";
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (it.key() == "points") continue;
+    out += "  " + nlohmann::ordered_json(it.key()).dump() + ": " + it.value().dump() + ",\n";
+  }
+  const auto& pts = doc.at("points");
+  out += "  \"points\": [";
+  for (std::size_t i = 0; i < pts.size(); ++i) out += (i ? ",\n    " : "\n    ") + pts[i].dump();
+  out += pts.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+}  // namespace mien::detail

@@ -1,0 +1,134 @@
+#include "mien/image.h"
+
+#include <cassert>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "mien/error.h"
+#include "mien/paths.h"
+
+namespace mien {
+namespace {
+
+bool starts_with(const std::string& bytes, const unsigned char* magic, std::size_t n) {
+  return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
+}
+
+bool is_png(const std::string& bytes) {
+  static const unsigned char magic[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return starts_with(bytes, magic, sizeof magic);
+}
+
+bool is_jpeg(const std::string& bytes) {
+  static const unsigned char magic[] = {0xff, 0xd8, 0xff};
+  return starts_with(bytes, magic, sizeof magic);
+}
+
+// stb_image decodes a JPEG whose entropy-coded data stops early without complaint
+// (it pads with zeros), so a truncated file would load as a half-grey picture. A whole
+// JPEG has an end-of-image marker (FF D9) after its last start-of-scan (FF DA); inside
+// scan data FF is always followed by 00 or a restart marker, so a raw search is safe.
+// An embedded EXIF thumbnail has its own FF D9, but it comes before the main scans.
+bool jpeg_is_complete(const std::string& bytes) {
+  std::size_t last_sos = std::string::npos, last_eoi = std::string::npos;
+  for (std::size_t i = 0; i + 1 < bytes.size(); ++i) {
+    if (static_cast<unsigned char>(bytes[i]) != 0xff) continue;
+    const auto m = static_cast<unsigned char>(bytes[i + 1]);
+    if (m == 0xda) last_sos = i;
+    if (m == 0xd9) last_eoi = i;
+  }
+  return last_sos != std::string::npos && last_eoi != std::string::npos && last_eoi > last_sos;
+}
+
+std::string stb_reason() {
+  const char* r = stbi_failure_reason();
+  return r ? r : "unknown reason";
+}
+
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+
+}  // namespace
+
+Image::Image(int w, int h, int c, std::uint8_t fill)
+    : width(w), height(h), channels(c),
+      pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(c), fill) {
+  assert(w >= 0 && h >= 0 && c >= 1 && c <= 4);
+}
+
+Image load_image(const std::filesystem::path& path, int channels) {
+  assert(channels >= 0 && channels <= 4);
+  const std::string where = path.string();
+  const std::string bytes = read_file(path);
+  if (bytes.empty()) throw FileError(where, "file is empty");
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw FileError(where, "file is too large");
+  const bool png = is_png(bytes), jpeg = is_jpeg(bytes);
+  if (!png && !jpeg) throw FileError(where, "not a PNG or JPEG file");
+
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int size = static_cast<int>(bytes.size());
+  // The header first: nothing is allocated for a picture we would refuse.
+  int w = 0, h = 0, file_channels = 0;
+  if (!stbi_info_from_memory(data, size, &w, &h, &file_channels))
+    throw FileError(where, "unreadable image header (" + stb_reason() + ")");
+  if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
+    throw FileError(where, "image header claims " + std::to_string(w) + " x " + std::to_string(h) +
+                               " pixels; the limit is " + std::to_string(kMaxImageSide) + " per side");
+  if (jpeg && !jpeg_is_complete(bytes)) throw FileError(where, "truncated JPEG (no end-of-image marker)");
+
+  int got_w = 0, got_h = 0, got_channels = 0;
+  stbi_uc* decoded = stbi_load_from_memory(data, size, &got_w, &got_h, &got_channels, channels);
+  if (!decoded) throw FileError(where, "corrupt or truncated image (" + stb_reason() + ")");
+  Image image;
+  image.width = got_w;
+  image.height = got_h;
+  image.channels = channels == 0 ? got_channels : channels;
+  image.pixels.assign(decoded, decoded + image.stride() * static_cast<std::size_t>(got_h));
+  stbi_image_free(decoded);
+  return image;
+}
+
+void save_png(const std::filesystem::path& path, const Image& image) {
+  const std::string where = path.string();
+  if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
+      image.pixels.size() != image.stride() * static_cast<std::size_t>(image.height))
+    throw FileError(where, "cannot save an empty or inconsistent image (" + std::to_string(image.width) + " x " +
+                               std::to_string(image.height) + " x " + std::to_string(image.channels) + ")");
+  std::string encoded;
+  if (!stbi_write_png_to_func(append_bytes, &encoded, image.width, image.height, image.channels,
+                              image.pixels.data(), static_cast<int>(image.stride())))
+    throw FileError(where, "PNG encoding failed");
+  write_file_atomically(path, encoded);
+}
+
+Image convert_channels(const Image& image, int channels) {
+  assert(channels >= 1 && channels <= 4 && image.channels >= 1 && image.channels <= 4);
+  if (channels == image.channels) return image;
+  Image out(image.width, image.height, channels);
+  const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  const int in_c = image.channels;
+  const bool in_colour = in_c >= 3, in_alpha = in_c == 2 || in_c == 4;
+  const bool out_colour = channels >= 3, out_alpha = channels == 2 || channels == 4;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint8_t* s = image.pixels.data() + i * static_cast<std::size_t>(in_c);
+    std::uint8_t* d = out.pixels.data() + i * static_cast<std::size_t>(channels);
+    std::uint8_t r = s[0], g = in_colour ? s[1] : s[0], b = in_colour ? s[2] : s[0];
+    const std::uint8_t a = in_alpha ? s[in_c - 1] : 255;
+    if (out_colour) {
+      d[0] = r, d[1] = g, d[2] = b;
+    } else {
+      // ITU-R BT.601 luma, the weights stb_image uses, rounded to nearest.
+      d[0] = static_cast<std::uint8_t>((77u * r + 150u * g + 29u * b + 128u) >> 8);
+    }
+    if (out_alpha) d[channels - 1] = a;
+  }
+  return out;
+}
+
+}  // namespace mien

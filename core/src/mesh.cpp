@@ -1,0 +1,130 @@
+// Face and point meshes: landmarks plus fixed anchors, triangulated once.
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "mien/error.h"
+#include "mien/mesh.h"
+
+namespace mien {
+namespace {
+
+/// Anchors closer than this (pixels) to a vertex already in the mesh are dropped.
+constexpr double kAnchorMinDistance = 1.0;
+
+/// The image corners and one point in the middle of each side, in pixel space: the
+/// corners are the outer corners of the corner pixels, so the mesh covers [0,W]x[0,H].
+std::vector<Vec2> border_anchors(int width, int height) {
+  const double w = width, h = height;
+  return {{0.0, 0.0}, {w / 2, 0.0}, {w, 0.0}, {w, h / 2}, {w, h}, {w / 2, h}, {0.0, h}, {0.0, h / 2}};
+}
+
+bool near_any(const std::vector<Vec2>& vertices, Vec2 p, double distance) {
+  for (const Vec2& v : vertices)
+    if (std::hypot(v.x - p.x, v.y - p.y) < distance) return true;
+  return false;
+}
+
+/// Triangulates the mesh's vertices. Landmarks that coincide (a closed mouth puts the
+/// upper and lower inner lip on one pixel) are separated for the triangulation only,
+/// the later one nudged down by a hair, so both keep their own vertex and the triangles
+/// between them open up when the expressive face moves them apart.
+std::vector<Triangle> triangulate_mesh(const Mesh& mesh) {
+  std::vector<Vec2> points = mesh.vertices;
+  double extent = 1.0;
+  for (const Vec2& p : points) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+  const double nudge = 1e-4 * extent;
+  for (std::size_t i = 0; i < mesh.landmark_count; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) < nudge) points[i].y += nudge;
+  return delaunay_triangulation(points);
+}
+
+void check_landmarks(const Shape& landmarks, const char* what) {
+  if (landmarks.empty()) throw DataError(std::string(what) + ": no landmarks");
+  for (std::size_t i = 0; i < landmarks.size(); ++i)
+    if (!std::isfinite(landmarks[i].x) || !std::isfinite(landmarks[i].y))
+      throw DataError(std::string(what) + ": landmark " + std::to_string(i) + " has a non-finite coordinate");
+}
+
+}  // namespace
+
+Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height, double ring_margin) {
+  assert(image_width > 0 && image_height > 0 && ring_margin >= 0.0);
+  check_landmarks(landmarks, "face mesh");
+  Mesh mesh;
+  mesh.vertices = landmarks;
+  mesh.landmark_count = landmarks.size();
+
+  // The ring: an ellipse through the corners of the landmarks' bounding box (semi-axes
+  // sqrt(2) times the half sides), grown by ring_margin times the face size.
+  Vec2 lo = landmarks.front(), hi = landmarks.front();
+  for (const Vec2& p : landmarks) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const Vec2 centre = (lo + hi) * 0.5;
+  const double face_size = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
+  const double grow = ring_margin * face_size * 0.5;
+  const double ax = (hi.x - lo.x) * 0.5 * std::numbers::sqrt2 + grow;
+  const double ay = (hi.y - lo.y) * 0.5 * std::numbers::sqrt2 + grow;
+  const std::vector<Vec2> border = border_anchors(image_width, image_height);
+  // Clipped ring points stay one pixel inside the border so they never sit on it.
+  const double inset = std::min({1.0, image_width / 4.0, image_height / 4.0});
+  for (int k = 0; k < kFaceRingAnchors; ++k) {
+    const double angle = 2.0 * std::numbers::pi * (k + 0.5) / kFaceRingAnchors;
+    Vec2 p{centre.x + ax * std::cos(angle), centre.y + ay * std::sin(angle)};
+    p.x = std::clamp(p.x, inset, image_width - inset);
+    p.y = std::clamp(p.y, inset, image_height - inset);
+    if (near_any(mesh.vertices, p, kAnchorMinDistance) || near_any(border, p, kAnchorMinDistance)) continue;
+    mesh.vertices.push_back(p);
+  }
+  for (const Vec2& p : border)
+    if (!near_any(mesh.vertices, p, kAnchorMinDistance)) mesh.vertices.push_back(p);
+  mesh.triangles = triangulate_mesh(mesh);
+  return mesh;
+}
+
+Mesh build_point_mesh(const Shape& points, int image_width, int image_height) {
+  assert(image_width > 0 && image_height > 0);
+  check_landmarks(points, "point mesh");
+  Mesh mesh;
+  mesh.vertices = points;
+  mesh.landmark_count = points.size();
+  for (const Vec2& p : border_anchors(image_width, image_height))
+    if (!near_any(mesh.vertices, p, kAnchorMinDistance)) mesh.vertices.push_back(p);
+  mesh.triangles = triangulate_mesh(mesh);
+  return mesh;
+}
+
+std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks) {
+  assert(landmarks.size() == mesh.landmark_count);
+  std::vector<Vec2> out = mesh.vertices;
+  std::copy(landmarks.begin(), landmarks.end(), out.begin());
+  return out;
+}
+
+double signed_area(Vec2 a, Vec2 b, Vec2 c) {
+  return 0.5 * ((b.y - a.y) * (c.x - a.x) - (b.x - a.x) * (c.y - a.y));
+}
+
+std::vector<int> find_foldovers(const std::vector<Triangle>& triangles, const std::vector<Vec2>& reference,
+                                const std::vector<Vec2>& moved) {
+  assert(reference.size() == moved.size());
+  std::vector<int> out;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Triangle& tri = triangles[t];
+    const double before = signed_area(reference[tri[0]], reference[tri[1]], reference[tri[2]]);
+    const double after = signed_area(moved[tri[0]], moved[tri[1]], moved[tri[2]]);
+    // A triangle already flat in the reference (coincident landmarks) has no
+    // orientation to lose; every other one must keep its sign strictly.
+    if (before == 0.0) continue;
+    if ((before > 0.0 && after <= 0.0) || (before < 0.0 && after >= 0.0)) out.push_back(static_cast<int>(t));
+  }
+  return out;
+}
+
+}  // namespace mien

@@ -1,0 +1,61 @@
+// Expression models: the common part (synthesis, kinds, training dispatch). See model.h.
+#include "mien/model.h"
+
+#include <nlohmann/json.hpp>
+
+#include "mien/error.h"
+#include "mien/face_frame.h"
+#include "mien/model_additive.h"
+#include "mien/model_rbf.h"
+
+namespace mien {
+
+std::vector<double> ExpressionModel::displacement_vector(const EmotionVector& emotion) const {
+  std::vector<double> out(output_size());
+  displacement(emotion, out.data());
+  return out;
+}
+
+Shape ExpressionModel::synthesize(const Shape& neutral_pixels, const EmotionVector& emotion,
+                                  const Schema& schema) const {
+  const std::vector<double> d = displacement_vector(emotion);
+  Shape out = apply_normalized_displacement(neutral_pixels, d, schema);
+  // Normalizing and de-normalizing round-trips a point only to ~1e-13 px. A point the
+  // model does not move keeps its pixel position exactly, so all-zero sliders give back
+  // the neutral FCPs bit for bit (and the warp the input image exactly).
+  for (std::size_t i = 0; i < out.size() && 2 * i + 1 < d.size(); ++i)
+    if (d[2 * i] == 0.0 && d[2 * i + 1] == 0.0) out[i] = neutral_pixels[i];
+  return out;
+}
+
+std::vector<std::string> model_kinds() { return {"rbn1", "rbn2", AdditiveModel::kKind}; }
+
+std::optional<double> paper_sigma(const std::string& kind) {
+  if (kind == "rbn1") return 0.5;  // Table 1 of the paper
+  if (kind == "rbn2") return 1.0;
+  return std::nullopt;
+}
+
+namespace {
+
+std::string kind_list() {
+  std::string s;
+  for (const std::string& k : model_kinds()) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+}  // namespace
+
+TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainOptions& options,
+                        const std::string& provenance) {
+  if (options.kind == "rbn1" || options.kind == "rbn2") return RbfModel::train(samples, options, provenance);
+  if (options.kind == AdditiveModel::kKind) {
+    // The additive model has its own sigma rule (model_additive.h); LOO is RBF-only.
+    TrainResult r = AdditiveModel::train(samples, options.auto_sigma ? std::nullopt : options.sigma, provenance);
+    if (options.auto_sigma) r.notes.push_back("automatic sigma applies to rbn1/rbn2 only; additive used its default");
+    return r;
+  }
+  throw DataError("unknown model kind \"" + options.kind + "\" (valid: " + kind_list() + ")");
+}
+
+}  // namespace mien

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# End-to-end tests of the mien CLI on the bundled assets. One case per CTest test:
+#   cli_cases.sh CASE     (env: MIEN, IMGDIFF, MIEN_ASSETS, SHARED_DATA)
+# A case prints what it checks; it fails with a message naming the failed check.
+# Exit 77 = skipped (CTest SKIP_RETURN_CODE), with "SKIPPED: reason" printed.
+set -u
+case_name=$1
+work=$(mktemp -d "${TMPDIR:-/tmp}/mien-cli-$case_name.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+face="$MIEN_ASSETS/faces/astronaut.png"
+fcp="$MIEN_ASSETS/faces/astronaut.fcp.json"
+
+fail() { echo "FAIL: $*"; exit 1; }
+skip() { echo "SKIPPED: $*"; exit 77; }
+# expect CODE CMD...: runs CMD, checks its exit code, keeps stdout+stderr in $out
+expect() {
+  local want=$1; shift
+  out=$("$@" 2>&1); local got=$?
+  echo "\$ ${*##*/} -> exit $got"
+  [ "$got" -eq "$want" ] || fail "expected exit $want, got $got from: $*"$'\n'"$out"
+}
+contains() { grep -qiF -- "$1" <<<"$out" || fail "output lacks '$1':"$'\n'"$out"; }
+
+case "$case_name" in
+help)
+  expect 0 "$MIEN" --help; contains "synth"; contains "warp"; contains "train"
+  expect 0 "$MIEN" --version; contains "mien "
+  for c in synth warp train convert detect overlay eval sheet; do
+    expect 0 "$MIEN" "$c" --help; contains "usage: mien $c"
+  done ;;
+usage_errors)
+  expect 2 "$MIEN" synth; contains "--output"
+  expect 2 "$MIEN" synth --bogus -o "$work/x.png"; contains "unknown option"
+  expect 2 "$MIEN" synth --emotion joy=1 -o "$work/x.png"; contains "unknown emotion 'joy'"
+  expect 2 "$MIEN" synth --emotion happy=abc -o "$work/x.png"; contains "expected a number"
+  expect 2 "$MIEN" synth --backend vulkan -o "$work/x.png"; contains "'cpu' or 'gl'"
+  expect 2 "$MIEN" warp --image "$face" -o "$work/x.png"; contains "--from"
+  expect 2 "$MIEN" nonsense; contains "unknown command"
+  [ ! -e "$work/x.png" ] || fail "a usage error left an output file" ;;
+neutral_is_exact)
+  # All sliders at zero must give back the input photo exactly, on both backends.
+  expect 0 "$MIEN" synth -o "$work/neutral.png"
+  expect 0 "$IMGDIFF" "$face" "$work/neutral.png" --max-diff 0; echo "$out"
+  expect 0 "$MIEN" synth --emotion happy=0,sad=0 --backend gl -o "$work/neutral_gl.png"
+  expect 0 "$IMGDIFF" "$face" "$work/neutral_gl.png" --max-diff 0; echo "$out" ;;
+happy_moves_mouth)
+  expect 0 "$MIEN" synth --emotion happy=1 -o "$work/happy.png" --points-out "$work/happy.json"
+  # The mouth region changes visibly ...
+  expect 0 "$IMGDIFF" "$face" "$work/happy.png" --around "$fcp" --points 18-29 --pad 4 --min-mean-diff 2; echo "$out"
+  # ... the image corners do not change at all (the mesh anchors hold them).
+  for r in 0,0,40,40 472,0,512,40 0,472,40,512 472,472,512,512; do
+    expect 0 "$IMGDIFF" "$face" "$work/happy.png" --region $r --max-diff 0
+  done
+  # The mouth corners (FCP 18 and 22: lines 22 and 26 of a .pts) went up, i.e. their
+  # y (pointing down) shrank by more than half a pixel.
+  expect 0 "$MIEN" convert "$fcp" "$work/neutral.pts"
+  expect 0 "$MIEN" convert "$work/happy.json" "$work/happy.pts"
+  for line in 22 26; do
+    n=$(awk -v l=$line 'NR==l {print $2}' "$work/neutral.pts"); h=$(awk -v l=$line 'NR==l {print $2}' "$work/happy.pts")
+    awk -v n="$n" -v h="$h" 'BEGIN { exit !(h < n - 0.5) }' || fail "mouth corner on line $line did not rise: $n -> $h"
+  done ;;
+gl_matches_cpu)
+  expect 0 "$MIEN" synth --emotion happy=0.7,surprised=0.5 --backend cpu -o "$work/cpu.png"
+  expect 0 "$MIEN" synth --emotion happy=0.7,surprised=0.5 --backend gl -o "$work/gl.png"
+  grep -q "warning" <<<"$out" && skip "no GL here: $out"
+  expect 0 "$IMGDIFF" "$work/cpu.png" "$work/gl.png" --max-diff 2; echo "$out" ;;
+bad_input)
+  expect 1 "$MIEN" synth --face "$work/missing.png" --fcp "$fcp" -o "$work/out.png"; contains "missing.png"
+  head -c 200 "$face" > "$work/truncated.png"
+  expect 1 "$MIEN" synth --face "$work/truncated.png" --fcp "$fcp" -o "$work/out.png"; contains "truncated.png"
+  echo "not an image" > "$work/corrupt.jpg"
+  expect 1 "$MIEN" synth --face "$work/corrupt.jpg" --fcp "$fcp" -o "$work/out.png"; contains "corrupt.jpg"
+  head -c 300 "$fcp" > "$work/truncated.json"
+  expect 1 "$MIEN" synth --face "$face" --fcp "$work/truncated.json" -o "$work/out.png"; contains "truncated.json"
+  expect 1 "$MIEN" synth --model "$work/missing-model.json" -o "$work/out.png"; contains "missing-model.json"
+  [ ! -e "$work/out.png" ] || fail "a failed synth left an output file"
+  # The last good file survives a failed run.
+  expect 0 "$MIEN" synth -o "$work/good.png"
+  sum=$(md5sum < "$work/good.png")
+  expect 1 "$MIEN" synth --face "$work/corrupt.jpg" --fcp "$fcp" -o "$work/good.png"
+  [ "$(md5sum < "$work/good.png")" = "$sum" ] || fail "the previous output was damaged by a failed run"
+  ls "$work" | grep -q '\.tmp' && fail "a temporary file was left behind: $(ls "$work")"
+  true ;;
+warp_repeat)
+  expect 0 "$MIEN" convert "$fcp" "$work/a.pts"
+  # Move the mouth corners (FCP 18, 22) 6 px up: lines 3+19 and 3+23 of the .pts.
+  awk 'NR==22 || NR==26 { $2 = $2 - 6 } { print }' "$work/a.pts" > "$work/b.pts"
+  expect 0 "$MIEN" warp --image "$face" --from "$work/a.pts" --to "$work/b.pts" --repeat 3 -o "$work/w.png"
+  contains "warp_ms="
+  expect 0 "$IMGDIFF" "$face" "$work/w.png" --region 0,0,40,40 --max-diff 0
+  expect 0 "$MIEN" warp --image "$face" --from "$work/a.pts" --to "$work/a.pts" -o "$work/same.png"
+  expect 0 "$IMGDIFF" "$face" "$work/same.png" --max-diff 0
+  head -n 20 "$work/b.pts" > "$work/short.pts"
+  expect 1 "$MIEN" warp --image "$face" --from "$work/a.pts" --to "$work/short.pts" -o "$work/x.png"; contains "short.pts" ;;
+convert_round_trip)
+  expect 0 "$MIEN" convert "$fcp" "$work/a.pts"
+  expect 0 "$MIEN" convert "$work/a.pts" "$work/b.json"
+  expect 0 "$MIEN" convert "$work/b.json" "$work/c.pts"
+  cmp -s "$work/a.pts" "$work/c.pts" || fail "json -> pts -> json -> pts is not stable"
+  expect 0 "$MIEN" convert "$work/a.pts" "$work/a.tem"
+  expect 0 "$MIEN" convert "$work/a.tem" "$work/d.pts"
+  cmp -s "$work/a.pts" "$work/d.pts" || fail "pts -> tem -> pts is not stable"
+  expect 2 "$MIEN" convert "$work/a.pts" "$work/a.txt"; contains "unknown format"
+  if [ -d "$SHARED_DATA/london/tem" ]; then
+    expect 0 "$MIEN" convert "$SHARED_DATA/london/tem/001_neutral.tem" "$work/001.json"; contains "30 points"
+  else
+    echo "note: ../shared/data absent, the FRL-189 .tem case was not run"
+  fi ;;
+train_models)
+  expect 0 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn1 --sigma 0.5 -o "$work/rbn1.json"
+  contains "sigma"; contains "condition"
+  expect 0 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn2 -o "$work/rbn2.json"
+  expect 0 "$MIEN" synth --model "$work/rbn1.json" --emotion happy=0.8 -o "$work/h.png"
+  expect 2 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn7 -o "$work/x.json"
+  expect 1 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn2 --sigma -1 -o "$work/x.json"
+  echo '{"format": "mien-trainingset", "version": 1, "subjects": [' > "$work/bad.json"
+  expect 1 "$MIEN" train "$work/bad.json" --kind rbn2 -o "$work/x.json"; contains "bad.json"
+  [ ! -e "$work/x.json" ] || fail "a failed training left a model file" ;;
+detect_bundled)
+  expect 0 "$MIEN" detect "$face" -o "$work/auto.json"
+  grep -q "not available" <<<"$out" && skip "built without dlib"
+  expect 0 "$MIEN" overlay --face "$face" --fcp "$work/auto.json" -o "$work/overlay.png"
+  [ -s "$work/overlay.png" ] || fail "no overlay written" ;;
+*)
+  echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "PASS: $case_name"

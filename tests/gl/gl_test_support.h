@@ -1,0 +1,127 @@
+#pragma once
+// Helpers shared by the GL tests: one OSMesa context per test process, synthetic
+// images and meshes, and the GPU-vs-CPU parity measurement.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gl/osmesa_context.h"
+#include "mien/image.h"
+#include "mien/mesh.h"
+#include "mien/warp.h"
+#include "test_common.h"
+
+namespace mien::gl::test {
+
+/// The test process's context, created on first use and kept current. Failing to get
+/// one fails the test (OSMesa is a declared dependency, not an optional one).
+inline OsMesaContext& context() {
+  static OsMesaContext* instance = [] {
+    auto* c = new OsMesaContext();  // never destroyed: Mesa may tear down first at exit
+    MESSAGE("GL context: " << c->description());
+    return c;
+  }();
+  return *instance;
+}
+
+/// Noise over gradients and a ring pattern: every pixel differs from its neighbours,
+/// so any sampling difference shows. Deterministic in `seed`.
+inline Image synthetic_image(int width, int height, int channels, unsigned seed) {
+  Image image(width, height, channels);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> noise(-40, 40);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < channels; ++c) {
+        double gradient = 255.0 * (c % 2 == 0 ? x / double(width) : y / double(height));
+        double rings = 60.0 * std::sin((x * x + y * y) * (0.002 + 0.001 * c));
+        int v = static_cast<int>(0.5 * gradient + 64 + rings) + noise(rng);
+        image.at(x, y, c) = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
+      }
+  return image;
+}
+
+/// A face-like mesh: `count` random landmarks in the middle of the image (at least
+/// 3% of the image apart), then build_face_mesh's ring and border anchors.
+inline Mesh random_face_mesh(int width, int height, std::mt19937& rng, int count = 30) {
+  std::uniform_real_distribution<double> ux(0.3 * width, 0.7 * width), uy(0.3 * height, 0.7 * height);
+  const double min_distance = 0.03 * std::min(width, height);
+  Shape landmarks;
+  while (static_cast<int>(landmarks.size()) < count) {
+    Vec2 p{ux(rng), uy(rng)};
+    bool far = std::all_of(landmarks.begin(), landmarks.end(),
+                           [&](Vec2 q) { return glm::distance(p, q) >= min_distance; });
+    if (far) landmarks.push_back(p);
+  }
+  return build_face_mesh(landmarks, width, height);
+}
+
+/// The mesh's vertices with each landmark moved by up to `fraction` of the image's
+/// smaller side in a random direction, halved until no triangle folds over.
+inline std::vector<Vec2> random_expression(const Mesh& mesh, int width, int height, std::mt19937& rng,
+                                           double fraction = 0.025) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec2> offsets(mesh.landmark_count);
+  for (Vec2& o : offsets) o = Vec2{unit(rng), unit(rng)} * (fraction * std::min(width, height));
+  for (double scale = 1.0;; scale *= 0.5) {
+    std::vector<Vec2> moved = mesh.vertices;
+    for (std::size_t i = 0; i < mesh.landmark_count; ++i) moved[i] += scale * offsets[i];
+    if (find_foldovers(mesh.triangles, mesh.vertices, moved).empty()) return moved;
+  }
+}
+
+/// GPU against CPU, split into the warped area (pixels whose centre a triangle with a
+/// moved vertex covers, by the CPU's own rasterizer) and the rest.
+struct Parity {
+  std::size_t inside = 0;          ///< pixels in the warped area
+  std::size_t within_one = 0;      ///< of those, every channel within 1 level
+  std::size_t over_one = 0;        ///< of those, some channel more than 1 level apart
+  int max_difference = 0;          ///< inside, over channels
+  std::size_t outside = 0;
+  std::size_t outside_unequal = 0;  ///< outside pixels that differ at all
+  double percent_within_one() const { return inside ? 100.0 * within_one / inside : 100.0; }
+};
+
+inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vector<Vec2>& from,
+                             const std::vector<Vec2>& to, const std::vector<Triangle>& triangles) {
+  REQUIRE(gpu.width == cpu.width);
+  REQUIRE(gpu.height == cpu.height);
+  REQUIRE(gpu.channels == cpu.channels);
+  std::vector<std::uint8_t> warped(static_cast<std::size_t>(cpu.width) * cpu.height, 0);
+  for (const Triangle& t : triangles) {
+    if (from[t[0]] == to[t[0]] && from[t[1]] == to[t[1]] && from[t[2]] == to[t[2]]) continue;
+    rasterize_triangle(to[t[0]], to[t[1]], to[t[2]], cpu.width, cpu.height,
+                       [&](int x, int y) { warped[static_cast<std::size_t>(y) * cpu.width + x] = 1; });
+  }
+  Parity p;
+  for (int y = 0; y < cpu.height; ++y)
+    for (int x = 0; x < cpu.width; ++x) {
+      int d = 0;
+      for (int c = 0; c < cpu.channels; ++c) d = std::max(d, std::abs(gpu.at(x, y, c) - cpu.at(x, y, c)));
+      if (warped[static_cast<std::size_t>(y) * cpu.width + x]) {
+        ++p.inside;
+        if (d <= 1) ++p.within_one; else ++p.over_one;
+        p.max_difference = std::max(p.max_difference, d);
+      } else {
+        ++p.outside;
+        if (d != 0) ++p.outside_unequal;
+      }
+    }
+  return p;
+}
+
+/// |gpu - cpu| per channel scaled by 64 (so a 1-level difference is visible), for
+/// looking at a failure.
+inline Image difference_image(const Image& a, const Image& b) {
+  Image d(a.width, a.height, a.channels);
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    d.pixels[i] = static_cast<std::uint8_t>(std::min(255, 64 * std::abs(a.pixels[i] - b.pixels[i])));
+  return d;
+}
+
+}  // namespace mien::gl::test
