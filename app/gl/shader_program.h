@@ -1,26 +1,15 @@
 #pragma once
-// Internal to app/gl: reading GLSL sources and building programs with checked
-// interfaces (style.md habit 3). A shader is read from, in order:
-//   $MIEN_SHADERS/<name>, then the source tree's shaders/<name> (compiled in as
-//   MIEN_DEFAULT_SHADER_DIR), then the copy embedded at build time
-// so a compile error names the real file and can be fixed without rebuilding.
+// Internal to app/gl: building programs from shader_source.h's sources, with checked
+// interfaces (style.md habit 3).
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "gl/gl_check.h"
+#include "gl/shader_source.h"
 
 namespace mien::gl {
-
-struct ShaderSource {
-  std::string name;    ///< e.g. "warp.frag"
-  std::string origin;  ///< the file it was read from, or "embedded copy of <name>"
-  std::string text;
-};
-
-/// Throws GlUnavailable when no file and no embedded copy of `name` exists.
-ShaderSource load_shader_source(const std::string& name);
 
 /// A linked program whose uniforms were all found (a uniform the GLSL compiler
 /// optimised away or misspelt fails here, not silently at draw time).

@@ -1,7 +1,6 @@
 #include "gl/warp_renderer.h"
 
 #include <cassert>
-#include <cstring>
 #include <memory>
 #include <string>
 
@@ -21,7 +20,7 @@ struct PixelFormat {
 PixelFormat source_format(int channels) {
   switch (channels) {
     case 1: return {GL_R8, GL_RED};
-    case 3: return {GL_RGB8, GL_RGB};
+    case 3: return {GL_RGBA8, GL_RGB};  // stored as RGBA (alpha 1): llvmpipe samples 4-byte texels faster
     case 4: return {GL_RGBA8, GL_RGBA};
     default: break;
   }
@@ -34,10 +33,12 @@ PixelFormat target_format(int channels) {
   return channels == 1 ? PixelFormat{GL_R8, GL_RED} : PixelFormat{GL_RGBA8, GL_RGBA};
 }
 
-void grey_swizzle(GLuint texture) {
+/// Texture parameters outlive glTexImage2D, so the swizzle is set for every upload.
+void set_swizzle(GLuint texture, int channels) {
   glBindTexture(GL_TEXTURE_2D, texture);
-  const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-  glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+  const GLint grey[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+  const GLint colour[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
+  glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, channels == 1 ? grey : colour);
 }
 
 void sampler_state(GLuint texture, GLint filter) {
@@ -85,7 +86,9 @@ struct WarpRenderer::Impl {
   GLuint quad_vao = 0, quad_buffer = 0;
   GLuint nearest_sampler = 0, linear_sampler = 0;
   int width = 0, height = 0, channels = 0;
-  std::size_t vertex_count = 0, index_count = 0;
+  std::vector<Vec2> from;               // source vertices, to find the moved triangles
+  std::vector<Triangle> triangles;
+  std::size_t index_count = 0;          // of the moved triangles, drawn by render()
   bool have_destination = false;
 
   void draw_texture(GLuint texture, bool rows_bottom_up, const ViewTransform& view,
@@ -167,7 +170,7 @@ void WarpRenderer::set_source(const Image& source) {
                GL_UNSIGNED_BYTE, source.pixels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
   sampler_state(m.source_texture, GL_LINEAR);
-  if (source.channels == 1) grey_swizzle(m.source_texture);
+  set_swizzle(m.source_texture, source.channels);
   check_gl("uploading the source image as a texture");
 
   PixelFormat out = target_format(source.channels);
@@ -175,7 +178,7 @@ void WarpRenderer::set_source(const Image& source) {
   glTexImage2D(GL_TEXTURE_2D, 0, out.internal, source.width, source.height, 0, out.format,
                GL_UNSIGNED_BYTE, nullptr);
   sampler_state(m.target_texture, GL_LINEAR);
-  if (source.channels == 1) grey_swizzle(m.target_texture);
+  set_swizzle(m.target_texture, source.channels);
   glBindTexture(GL_TEXTURE_2D, 0);
   check_gl("allocating the warp target texture");
 
@@ -195,37 +198,47 @@ void WarpRenderer::set_source(const Image& source) {
 
 void WarpRenderer::set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles) {
   Impl& m = *impl_;
-  std::vector<GLuint> indices;
-  indices.reserve(triangles.size() * 3);
-  for (const Triangle& t : triangles)
-    for (int v : t) {
-      assert(v >= 0 && static_cast<std::size_t>(v) < from.size());
-      indices.push_back(static_cast<GLuint>(v));
-    }
+  for ([[maybe_unused]] const Triangle& t : triangles)
+    for ([[maybe_unused]] int v : t) assert(v >= 0 && static_cast<std::size_t>(v) < from.size());
   std::vector<float> source = to_floats(from);
   glBindVertexArray(m.mesh_vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.source_buffer);
   glBufferData(GL_ARRAY_BUFFER, bytes(source.size(), sizeof(float)), source.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes(indices.size(), sizeof(GLuint)), indices.data(),
-               GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, m.destination_buffer);
   glBufferData(GL_ARRAY_BUFFER, bytes(source.size(), sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes(triangles.size() * 3, sizeof(GLuint)), nullptr, GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
   check_gl("uploading the mesh");
-  m.vertex_count = from.size();
-  m.index_count = indices.size();
+  m.from = from;
+  m.triangles = triangles;
+  m.index_count = 0;
   m.have_destination = false;
 }
 
 void WarpRenderer::set_destination(const std::vector<Vec2>& to) {
   Impl& m = *impl_;
-  assert(to.size() == m.vertex_count && "set_destination needs one vertex per set_mesh vertex");
+  assert(to.size() == m.from.size() && "set_destination needs one vertex per set_mesh vertex");
+  // Only triangles with a moved vertex are drawn: the others are the identity, and the
+  // target already holds the source there (copied exactly, as the CPU warper copies
+  // them), which is both faster and bit-exact whatever the filtering precision.
+  std::vector<GLuint> indices;
+  indices.reserve(m.triangles.size() * 3);
+  for (const Triangle& t : m.triangles) {
+    bool moved = false;
+    for (int v : t) moved = moved || m.from[static_cast<std::size_t>(v)] != to[static_cast<std::size_t>(v)];
+    if (moved)
+      for (int v : t) indices.push_back(static_cast<GLuint>(v));
+  }
   std::vector<float> destination = to_floats(to);
   glBindBuffer(GL_ARRAY_BUFFER, m.destination_buffer);
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(destination.size(), sizeof(float)), destination.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindVertexArray(m.mesh_vao);  // the element buffer binding lives in the VAO
+  glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, bytes(indices.size(), sizeof(GLuint)), indices.data());
+  glBindVertexArray(0);
   check_gl("updating the destination vertices");
+  m.index_count = indices.size();
   m.have_destination = true;
 }
 
@@ -236,19 +249,23 @@ void WarpRenderer::render() {
   StateScope scope;
   plain_draw_state();
 
-  // Target = copy of the source. The target stores image row 0 at its top (GL row
-  // h-1; see below), hence the flipped destination rectangle.
+  // Target = copy of the source (both hold image row 0 in their row 0).
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.source_framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.target_framebuffer);
-  glBlitFramebuffer(0, 0, m.width, m.height, 0, m.height, m.width, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   check_gl("copying the source into the warp target");
 
-  // Image y = 0 maps to NDC y = +1, the top of the framebuffer: GL's window space is
-  // then image space turned upright, and its fill rule (top-left in window space) is
-  // the CPU warper's top-left rule in image space.
+  // Image y = 0 maps to NDC y = -1, framebuffer row 0: the target holds the image top
+  // row first, like the source texture and mien::Image. llvmpipe applies its top-left
+  // fill rule with "top" = row 0 of a framebuffer object, so this is also the CPU
+  // warper's top-left rule in image space (the fill-rule test holds us to it).
   glViewport(0, 0, m.width, m.height);
   glUseProgram(m.warp->id());
-  glm::mat3 to_ndc = ViewTransform::identity(m.width, m.height).image_to_ndc();
+  glm::mat3 to_ndc(1.0f);
+  to_ndc[0][0] = 2.0f / static_cast<float>(m.width);
+  to_ndc[1][1] = 2.0f / static_cast<float>(m.height);
+  to_ndc[2][0] = -1.0f;
+  to_ndc[2][1] = -1.0f;
   glUniformMatrix3fv(m.warp->uniform("u_image_to_ndc"), 1, GL_FALSE, &to_ndc[0][0]);
   glUniform2f(m.warp->uniform("u_source_size"), static_cast<float>(m.width), static_cast<float>(m.height));
   glUniform1i(m.warp->uniform("u_source"), 0);
@@ -256,7 +273,8 @@ void WarpRenderer::render() {
   glBindTexture(GL_TEXTURE_2D, m.source_texture);
   glBindSampler(0, 0);  // the texture's own state: linear, clamp to edge
   glBindVertexArray(m.mesh_vao);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count), GL_UNSIGNED_INT, nullptr);
+  if (m.index_count > 0)
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glUseProgram(0);
   check_gl("drawing the warp triangles");
@@ -272,15 +290,12 @@ Image WarpRenderer::read_back() const {
   GLint old_alignment = 4;
   glGetIntegerv(GL_PACK_ALIGNMENT, &old_alignment);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image upside_down(m.width, m.height, m.channels);
+  // Row 0 of the target is image row 0, so GL's bottom-up rows are our top-down ones.
+  Image image(m.width, m.height, m.channels);
   GLenum format = m.channels == 1 ? GL_RED : m.channels == 3 ? GL_RGB : GL_RGBA;
-  glReadPixels(0, 0, m.width, m.height, format, GL_UNSIGNED_BYTE, upside_down.pixels.data());
+  glReadPixels(0, 0, m.width, m.height, format, GL_UNSIGNED_BYTE, image.pixels.data());
   glPixelStorei(GL_PACK_ALIGNMENT, old_alignment);
   check_gl("reading back the warped image");
-  // GL rows come bottom-up; the target holds image row 0 at its top.
-  Image image(m.width, m.height, m.channels);
-  for (int y = 0; y < m.height; ++y)
-    std::memcpy(image.row(y), upside_down.row(m.height - 1 - y), image.stride());
   return image;
 }
 
@@ -310,7 +325,7 @@ void WarpRenderer::Impl::draw_texture(GLuint texture, bool rows_bottom_up, const
 }
 
 void WarpRenderer::draw_result(const ViewTransform& view, bool smooth) const {
-  impl_->draw_texture(impl_->target_texture, true, view, smooth);
+  impl_->draw_texture(impl_->target_texture, false, view, smooth);
 }
 
 void WarpRenderer::draw_source(const ViewTransform& view, bool smooth) const {

@@ -7,8 +7,9 @@
 // (gl_loader.h; OsMesaContext does both).
 //
 // Pixel convention (matches the CPU warper, warp.h): destination pixel (i, j) is drawn
-// when its centre (i+.5, j+.5) is inside a destination triangle (GL's fill rule, which
-// under our y-flip is top-left in image space), the source is sampled bilinearly
+// when its centre (i+.5, j+.5) is inside a destination triangle (GL's fill rule: the
+// target stores image row 0 in its row 0, where llvmpipe's top-left rule is the CPU's
+// top-left rule in image space; tests/gl check it), the source is sampled bilinearly
 // between texel centres with clamp-to-edge, and a pixel whose source point is a texel
 // centre gets that texel exactly (so identity parts of the mesh copy the image).
 // Pixels no triangle covers keep the source (the target starts as a copy of it).
@@ -20,7 +21,9 @@
 //   warp.set_destination(expressive_vertices);      // per slider change
 //   warp.render();                           // into the offscreen target
 //   canvas.begin(); warp.draw_result(view); overlay.draw(scene, options, view); canvas.end();
-//   ImGui::Image(canvas.texture_id(), size, ImVec2(0, 1), ImVec2(1, 0));
+//   ImGui::Image((ImTextureID)(intptr_t)canvas.texture_id(), size, ImVec2(0, 1), ImVec2(1, 0));
+// or, without zoom/pan and overlays, the result texture itself (rows top-first):
+//   ImGui::Image((ImTextureID)(intptr_t)warp.result_texture(), size);
 // Every GL object is released in the destructor, which needs the same context current.
 // No GL type appears in this header.
 
@@ -54,10 +57,12 @@ class WarpRenderer {
   void set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles);
 
   /// The destination-side vertices (pixels), one per `from` vertex (asserted). Cheap:
-  /// only the position buffer is updated. Call render() afterwards.
+  /// the position buffer and the list of moved triangles are updated. Call render().
   void set_destination(const std::vector<Vec2>& to);
 
-  /// Draws: target = copy of source, then every triangle. Needs set_source, set_mesh and
+  /// Draws: target = exact copy of the source, then every triangle with a moved vertex
+  /// (unmoved ones are the identity: the copy already holds them, as on the CPU). Needs
+  /// set_source, set_mesh and
   /// set_destination first (asserted). Does not wait for the GPU (read_back does;
   /// benchmarks call finish()). Restores the framebuffer binding and viewport it found.
   void render();
@@ -77,9 +82,10 @@ class WarpRenderer {
   /// Same for the unwarped source (e.g. while annotating the neutral face).
   void draw_source(const ViewTransform& view, bool smooth = false) const;
 
-  /// The offscreen target's colour texture (a GLuint; RGBA8, or R8 shown as grey for
-  /// 1-channel sources). Its rows are bottom-up, as for any GL render target: with
-  /// ImGui use ImGui::Image((ImTextureID)(intptr_t)id, size, ImVec2(0, 1), ImVec2(1, 0)).
+  /// The offscreen target's colour texture (a GLuint; RGBA8, or R8 sampled as grey for
+  /// 1-channel sources). Texture row 0 is the image's top row (like the source
+  /// texture), so with ImGui the default uvs are right:
+  /// ImGui::Image((ImTextureID)(intptr_t)id, size).
   unsigned result_texture() const;
 
   int width() const;    ///< of the source and target, pixels (0 before set_source)

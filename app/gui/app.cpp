@@ -880,9 +880,11 @@ void App::draw_status_bar() {
   ImGui::Separator();
   const FrameStats& st = s.stats;
   ImGui::Text("%s", s.messages.status.c_str());
-  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - 420.0f, 300.0f));
-  ImGui::TextDisabled("points %zu/%zu  |  frame %.1f ms (drag avg %.1f, max %.1f)  warp %.1f ms", s.edit.points.size(),
-                      s.schema->size(), st.last_frame_ms, st.avg_ms, st.max_ms, live.warp_ms());
+  char right[160];
+  std::snprintf(right, sizeof right, "points %zu/%zu  |  frame %.1f ms (while warping: avg %.1f, max %.1f)  warp %.1f ms",
+                s.edit.points.size(), s.schema->size(), st.last_frame_ms, st.avg_ms, st.max_ms, live.warp_ms());
+  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 16.0f, 300.0f));
+  ImGui::TextDisabled("%s", right);
 }
 
 void App::draw_modals() {

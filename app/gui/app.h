@@ -13,6 +13,7 @@
 #include "gl/warp_renderer.h"
 #include "gui/app_state.h"
 #include "gui/commands.h"
+#include "gui/documents.h"
 #include "gui/file_dialog.h"
 #include "gui/layout_report.h"
 #include "gui/live_warp.h"

@@ -45,6 +45,7 @@ void MixPanel::draw_side(App& app) {
   if (ImGui::SliderFloat("s", &seconds, 0.3f, 5.0f, "%.1f s")) s.mix.play_seconds = seconds;
 
   if (ImGui::CollapsingHeader("Presets (paper Figure 2)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushID("presets");  // preset buttons are named like the sliders
     int column = 0;
     for (const Preset& p : figure2_presets()) {
       if (p.id == "happy-1.0" || p.id == "happy+sad") column = 0;
@@ -53,6 +54,7 @@ void MixPanel::draw_side(App& app) {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.label.c_str());
       column = (column + 1) % 3;
     }
+    ImGui::PopID();
   }
   if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
     int layout = static_cast<int>(s.mix.layout);
@@ -114,8 +116,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     ImGui::BeginGroup();
     ImGui::TextUnformatted("neutral");
     neutral_hovered = neutral.place("##neutral", panel_size, w, h);
-    if (both) neutral.view.navigate(neutral_hovered);
-    else neutral.view.navigate(neutral_hovered);
+    neutral.view.navigate(neutral_hovered);
     app.layout.view("neutral", neutral.view);
     try {
       app.live.ensure_source(*app.warp, s.face);

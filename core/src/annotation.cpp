@@ -174,8 +174,8 @@ JsonPoints read_json_points(const fs::path& path, const std::string& text) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw FileError(path.string(), std::string("invalid JSON (truncated file?): ") + e.what());
+  } catch (const json::exception& e) {
+    throw FileError(path.string(), std::string("invalid JSON: ") + e.what());
   }
   detail::AnnotationJson a = detail::annotation_from_json(doc, path.string(), "", true);
   return {std::move(a.annotation.points), std::move(a.schema), std::move(a.annotation.image)};

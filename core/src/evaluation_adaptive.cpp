@@ -1,6 +1,7 @@
 // A subject-adaptive step beyond the paper: scale the mean smile per person by a factor
 // predicted from the neutral face (evaluation.h, docs/evaluation.md).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -134,6 +135,80 @@ PredictorSpec adaptive_predictor(const Schema& schema) {
       for (double& v : d) v *= s;
       return apply_normalized_displacement(test.neutral, d, schema);
     };
+  };
+  return spec;
+}
+
+namespace {
+
+/// Per coordinate c: d_c = mean_c + b_c (n_c - nbar_c), n = the neutral's normalized
+/// coordinates; b_c the least-squares slope over the training subjects.
+struct CoordinateRegression {
+  std::vector<double> mean, neutral_mean, slope;
+
+  static CoordinateRegression fit(const std::vector<SmilePair>& train, const Schema& schema) {
+    CoordinateRegression r;
+    std::vector<std::vector<double>> ds, ns;
+    for (const auto& p : train) {
+      ds.push_back(normalized_displacement(p.neutral, p.smile, schema));
+      ns.push_back(flatten(FaceFrame::of(p.neutral, schema).to_normalized(p.neutral)));
+    }
+    const std::size_t n = ds.size(), m = ds.front().size();
+    r.mean.assign(m, 0.0), r.neutral_mean.assign(m, 0.0), r.slope.assign(m, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < m; ++c) {
+        r.mean[c] += ds[i][c] / static_cast<double>(n);
+        r.neutral_mean[c] += ns[i][c] / static_cast<double>(n);
+      }
+    for (std::size_t c = 0; c < m; ++c) {
+      double cov = 0.0, var = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        cov += (ds[i][c] - r.mean[c]) * (ns[i][c] - r.neutral_mean[c]);
+        var += (ns[i][c] - r.neutral_mean[c]) * (ns[i][c] - r.neutral_mean[c]);
+      }
+      r.slope[c] = var > 1e-18 ? cov / var : 0.0;
+    }
+    return r;
+  }
+
+  Shape predict(const Shape& neutral, double shrink, const Schema& schema) const {
+    const auto n = flatten(FaceFrame::of(neutral, schema).to_normalized(neutral));
+    std::vector<double> d(mean.size());
+    for (std::size_t c = 0; c < d.size(); ++c) d[c] = mean[c] + shrink * slope[c] * (n[c] - neutral_mean[c]);
+    return apply_normalized_displacement(neutral, d, schema);
+  }
+};
+
+double mean_error(const Shape& predicted, const Shape& real, const Schema& schema) {
+  double s = 0.0;
+  const auto e = smile_frame_errors(predicted, real, schema);
+  for (double v : e) s += v;
+  return s / static_cast<double>(e.size());
+}
+
+}  // namespace
+
+PredictorSpec regressed_predictor(const Schema& schema) {
+  PredictorSpec spec;
+  spec.name = "paper-regressed";
+  spec.train = [&schema](const std::vector<SmilePair>& train) -> SmilePredictFn {
+    if (train.size() < 10) throw DataError("paper-regressed: need at least 10 training subjects");
+    // Nested CV: the shrink factor is chosen by 5-fold CV inside the training subjects.
+    constexpr int kInner = 5;
+    const std::vector<double> grid = {0.0, 0.25, 0.5, 0.75, 1.0};
+    std::vector<double> cost(grid.size(), 0.0);
+    const auto folds = assign_folds_by_subject(train, kInner);
+    for (int f = 0; f < kInner; ++f) {
+      std::vector<SmilePair> in, out;
+      for (std::size_t i = 0; i < train.size(); ++i) (folds[i] == f ? out : in).push_back(train[i]);
+      const auto fit = CoordinateRegression::fit(in, schema);
+      for (const auto& t : out)
+        for (std::size_t g = 0; g < grid.size(); ++g) cost[g] += mean_error(fit.predict(t.neutral, grid[g], schema), t.smile, schema);
+    }
+    const std::size_t best = static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+    const double shrink = grid[best];
+    const auto fit = CoordinateRegression::fit(train, schema);
+    return [fit, shrink, &schema](const SmilePair& test) { return fit.predict(test.neutral, shrink, schema); };
   };
   return spec;
 }

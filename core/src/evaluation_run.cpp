@@ -59,7 +59,8 @@ std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& k
                                     paper_no_rotation_predictor(),
                                     paper_no_scale_predictor(),
                                     paper_no_standardize_predictor(),
-                                    adaptive_predictor(schema)};
+                                    adaptive_predictor(schema),
+                                    regressed_predictor(schema)};
   for (const auto& k : kinds) out.push_back(model_predictor(k, schema));
   for (const auto& k : kinds) out.push_back(model_best_degree_predictor(k, schema));
   return out;

@@ -28,11 +28,12 @@ bool is_jpeg(const std::string& bytes) {
   return starts_with(bytes, magic, sizeof magic);
 }
 
-// stb_image decodes a JPEG whose entropy-coded data stops early without complaint
-// (it pads with zeros), so a truncated file would load as a half-grey picture. A whole
-// JPEG has an end-of-image marker (FF D9) after its last start-of-scan (FF DA); inside
-// scan data FF is always followed by 00 or a restart marker, so a raw search is safe.
-// An embedded EXIF thumbnail has its own FF D9, but it comes before the main scans.
+// A cut JPEG should fail with a message that says so. stb_image pads missing scan
+// data with zeros and only fails afterwards, with a generic "expected marker" (seen
+// with Debian 12's libstb). So we check ourselves, up front: a whole JPEG has
+// an end-of-image marker (FF D9) after its last start-of-scan (FF DA). Inside scan data
+// FF is always followed by 00 or a restart marker, so a raw byte search is safe; an
+// embedded EXIF thumbnail has its own FF D9, but it comes before the main scans.
 bool jpeg_is_complete(const std::string& bytes) {
   std::size_t last_sos = std::string::npos, last_eoi = std::string::npos;
   for (std::size_t i = 0; i + 1 < bytes.size(); ++i) {
@@ -42,6 +43,27 @@ bool jpeg_is_complete(const std::string& bytes) {
     if (m == 0xd9) last_eoi = i;
   }
   return last_sos != std::string::npos && last_eoi != std::string::npos && last_eoi > last_sos;
+}
+
+std::uint32_t read_be32(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+// A PNG's size sits at a fixed place (the IHDR chunk must come first). We read it
+// ourselves because stb_image rejects huge PNG headers with a reason that a later
+// format probe overwrites ("unknown image type"), which would hide the real problem.
+bool png_header_size(const std::string& bytes, std::uint32_t& w, std::uint32_t& h) {
+  if (bytes.size() < 24 || bytes.compare(12, 4, "IHDR") != 0) return false;
+  w = read_be32(bytes, 16);
+  h = read_be32(bytes, 20);
+  return true;
+}
+
+std::string size_problem(std::uint64_t w, std::uint64_t h) {
+  return "image header claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels; the limit is " +
+         std::to_string(kMaxImageSide) + " per side";
 }
 
 std::string stb_reason() {
@@ -74,12 +96,15 @@ Image load_image(const std::filesystem::path& path, int channels) {
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int size = static_cast<int>(bytes.size());
   // The header first: nothing is allocated for a picture we would refuse.
+  if (std::uint32_t pw = 0, ph = 0; png && png_header_size(bytes, pw, ph) &&
+                                    (pw > static_cast<std::uint32_t>(kMaxImageSide) ||
+                                     ph > static_cast<std::uint32_t>(kMaxImageSide)))
+    throw FileError(where, size_problem(pw, ph));
   int w = 0, h = 0, file_channels = 0;
   if (!stbi_info_from_memory(data, size, &w, &h, &file_channels))
     throw FileError(where, "unreadable image header (" + stb_reason() + ")");
   if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
-    throw FileError(where, "image header claims " + std::to_string(w) + " x " + std::to_string(h) +
-                               " pixels; the limit is " + std::to_string(kMaxImageSide) + " per side");
+    throw FileError(where, size_problem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h)));
   if (jpeg && !jpeg_is_complete(bytes)) throw FileError(where, "truncated JPEG (no end-of-image marker)");
 
   int got_w = 0, got_h = 0, got_channels = 0;

@@ -1,5 +1,8 @@
 // Model files: JSON with a format version and the emotion order written out. See model.h.
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -21,12 +24,18 @@ void write_readable(std::ostringstream& out, const nlohmann::json& j, int indent
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
   if (j.is_object() && !j.empty()) {
+    // The identifying fields first at the top level, so `head` shows what a file is.
+    std::vector<std::string> keys;
+    if (indent == 0)
+      for (const char* k : {"format", "version", "kind", "emotions", "schema", "sigma", "training"})
+        if (j.contains(k)) keys.push_back(k);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
     out << "{\n";
-    std::size_t i = 0;
-    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
-      out << inner << nlohmann::json(it.key()).dump() << ": ";
-      write_readable(out, it.value(), indent + 2);
-      out << (i + 1 < j.size() ? ",\n" : "\n");
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      out << inner << nlohmann::json(keys[i]).dump() << ": ";
+      write_readable(out, j[keys[i]], indent + 2);
+      out << (i + 1 < keys.size() ? ",\n" : "\n");
     }
     out << pad << "}";
   } else if (j.is_array() && !j.empty() && (j.front().is_array() || j.front().is_object())) {

@@ -88,7 +88,7 @@ Eigen::MatrixXd normalized_gaussian_matrix(const Eigen::MatrixXd& points,
 }
 
 double condition_number_2norm(const Eigen::MatrixXd& a) {
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(a).singularValues();
+  const Eigen::VectorXd s = Eigen::BDCSVD<Eigen::MatrixXd>(a).singularValues();
   if (s.size() == 0) return 0.0;
   const double smallest = s(s.size() - 1);
   if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
@@ -120,16 +120,18 @@ RbfNetwork RbfNetwork::train(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
   net.sigmas_ = Eigen::VectorXd::Constant(inputs.rows(), sigma);
   const Eigen::MatrixXd a = normalized_gaussian_matrix(inputs, inputs, net.sigmas_);
 
-  const double cond = condition_number_2norm(a);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+  const double rcond = lu.rcond();
+  const double cond = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
   if (!(cond <= kMaxRbfConditionNumber)) {
     const auto [lo, hi] = input_distance_range(inputs);
     std::ostringstream s;
-    s << "RBF system is numerically singular: condition number " << cond << " (limit "
+    s << "RBF system is numerically singular: condition number ~" << cond << " (limit "
       << kMaxRbfConditionNumber << ") with sigma " << sigma << " and " << inputs.rows()
       << " samples; try a smaller sigma (inputs are " << lo << " to " << hi << " apart)";
     throw DataError(s.str());
   }
-  net.weights_ = Eigen::PartialPivLU<Eigen::MatrixXd>(a).solve(targets);
+  net.weights_ = lu.solve(targets);
   net.cache_layout();
 
   if (report) {
@@ -137,7 +139,8 @@ RbfNetwork RbfNetwork::train(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
     report->sigma = sigma;
     report->min_input_distance = lo;
     report->max_input_distance = hi;
-    report->condition_number = cond;
+    report->condition_number = condition_number_2norm(a);
+    report->condition_estimate = cond;
     report->max_training_error = (a * net.weights_ - targets).cwiseAbs().maxCoeff();
     report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -195,7 +198,8 @@ void RbfNetwork::evaluate_into(const double* x, double* out) const {
   const Eigen::Index n = centres_.cols();
   const Eigen::Index outputs = weights_.cols();
   const double shift = smallest_exponent(x);
-  for (Eigen::Index k = 0; k < outputs; ++k) out[k] = 0.0;
+  Eigen::Map<Eigen::VectorXd> sum(out, outputs);
+  sum.setZero();
   double total = 0.0;
   for (Eigen::Index j = 0; j < centres_.rows(); ++j) {
     const double* mu = centre_rows_.data() + j * n;
@@ -203,11 +207,9 @@ void RbfNetwork::evaluate_into(const double* x, double* out) const {
     for (Eigen::Index k = 0; k < n; ++k) d2 += (x[k] - mu[k]) * (x[k] - mu[k]);
     const double e = std::exp(shift - d2 * inv_two_sigma_sq_(j));
     total += e;
-    const double* w = weight_rows_.data() + j * outputs;
-    for (Eigen::Index k = 0; k < outputs; ++k) out[k] += e * w[k];
+    sum.noalias() += e * weight_rows_.row(j).transpose();  // contiguous row: vectorized
   }
-  const double inv_total = 1.0 / total;
-  for (Eigen::Index k = 0; k < outputs; ++k) out[k] *= inv_total;
+  sum *= 1.0 / total;
 }
 
 Eigen::VectorXd RbfNetwork::basis(const Eigen::VectorXd& x) const {

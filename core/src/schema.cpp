@@ -66,7 +66,7 @@ Schema Schema::load(const std::filesystem::path& path) {
   json doc;
   try {
     doc = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     r.fail("", std::string("invalid JSON: ") + e.what());
   }
   if (!doc.is_object()) r.fail("", "expected a JSON object");

@@ -74,13 +74,17 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
       RbfTrainReport report;
       (void)RbfNetwork::train(inputs, targets, score.sigma, &report);
       score.condition_number = report.condition_number;
+      score.condition_estimate = report.condition_estimate;
       score.loo_rms = std::sqrt(leave_one_out_residuals(inputs, targets, score.sigma).squaredNorm() / entries);
       score.usable = std::isfinite(score.loo_rms);
     } catch (const DataError&) {
       // Numerically singular at this sigma: keep the row, marked unusable, so the
       // table shows where the range ends.
-      score.condition_number = condition_number_2norm(normalized_gaussian_matrix(
-          inputs, inputs, Eigen::VectorXd::Constant(inputs.rows(), score.sigma)));
+      const Eigen::MatrixXd a =
+          normalized_gaussian_matrix(inputs, inputs, Eigen::VectorXd::Constant(inputs.rows(), score.sigma));
+      score.condition_number = condition_number_2norm(a);
+      const double rcond = a.partialPivLu().rcond();
+      score.condition_estimate = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
     }
     if (score.usable && score.loo_rms < search.best_loo_rms) {
       search.best_loo_rms = score.loo_rms;

@@ -72,10 +72,6 @@ struct SetReader {
   }
 };
 
-std::string entry_name(std::size_t subject, const std::string& id) {
-  return "subjects[" + std::to_string(subject) + "]" + (id.empty() ? "" : " (" + id + ")");
-}
-
 json emotion_json(const EmotionVector& e) { return json(std::vector<double>(e.begin(), e.end())); }
 
 }  // namespace
@@ -85,8 +81,8 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
   json doc;
   try {
     doc = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
-    r.fail("", std::string("invalid JSON (truncated file?): ") + e.what());
+  } catch (const json::exception& e) {
+    r.fail("", std::string("invalid JSON: ") + e.what());
   }
   if (!doc.is_object()) r.fail("", "expected a JSON object");
   if (r.string_or_empty(doc, "format", "") != kFormat) r.fail("", "\"format\" is not \"mien-trainingset\"");
@@ -104,6 +100,7 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
     r.fail("schema", "set uses schema \"" + s + "\", expected \"" + schema.name() + "\"");
 
   TrainingSet set;
+  set.file = path;
   set.description = r.string_or_empty(doc, "description", "");
   set.provenance = r.string_or_empty(doc, "provenance", "");
 
@@ -177,35 +174,38 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
 std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) const {
   std::vector<TrainingSample> out;
   const std::size_t n = schema.size();
+  const std::string in_file = file.empty() ? std::string() : file.string() + ": ";
+  auto count_problem = [n](const Annotation& a) {
+    return "annotation has " + std::to_string(a.points.size()) + " of " + std::to_string(n) + " points";
+  };
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const Subject& s = subjects[i];
+    const std::string subject = "subjects[" + std::to_string(i) + "]";
+    const std::string who = s.id.empty() ? std::string() : " (subject \"" + s.id + "\")";
     for (std::size_t j = 0; j < s.expressive.size(); ++j) {
       const ExpressiveEntry& e = s.expressive[j];
       if (!e.labelled) continue;  // the user has not said which emotion it shows yet
-      const std::string where = entry_name(i, s.id) + ".expressive[" + std::to_string(j) + "]";
-      if (s.neutral.points.size() != n)
-        throw DataError(entry_name(i, s.id) + ".neutral: annotation has " + std::to_string(s.neutral.points.size()) +
-                        " of " + std::to_string(n) + " points");
-      if (e.annotation.points.size() != n)
-        throw DataError(where + ": annotation has " + std::to_string(e.annotation.points.size()) + " of " +
-                        std::to_string(n) + " points");
+      const std::string entry = subject + ".expressive[" + std::to_string(j) + "]";
+      if (s.neutral.points.size() != n) throw DataError(in_file + subject + ".neutral: " + count_problem(s.neutral) + who);
+      if (e.annotation.points.size() != n) throw DataError(in_file + entry + ": " + count_problem(e.annotation) + who);
       TrainingSample t;
       t.emotion = e.emotion;
       try {
         t.displacement = normalized_displacement(s.neutral.points, e.annotation.points, schema);
       } catch (const DataError& err) {
-        throw DataError(where + ": " + err.what());
+        throw DataError(in_file + entry + who + ": " + err.what());
       }
-      t.source = e.annotation_path.empty() ? where + " (inline)" : e.annotation_path.generic_string();
+      t.source = e.annotation_path.empty() ? entry + " (inline)" : e.annotation_path.generic_string();
       out.push_back(std::move(t));
     }
   }
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const DerivedSample& d = samples[k];
+    const std::string entry = "samples[" + std::to_string(k) + "]";
     if (d.displacement.size() != 2 * n)
-      throw DataError("samples[" + std::to_string(k) + "]: displacement has " + std::to_string(d.displacement.size()) +
+      throw DataError(in_file + entry + ": displacement has " + std::to_string(d.displacement.size()) +
                       " values, expected " + std::to_string(2 * n));
-    out.push_back({d.emotion, d.displacement, "samples[" + std::to_string(k) + "] (" + d.origin + ")"});
+    out.push_back({d.emotion, d.displacement, entry + " (" + d.origin + ")"});
   }
   return out;
 }

@@ -6,9 +6,10 @@
 //  - the map dst -> src is affine per triangle, so along a row the source position
 //    just advances by a constant step: 32.32 fixed point, one add per pixel and per
 //    axis (drift over 16384 pixels < 1e-5 pixel);
-//  - bilinear weights are 12-bit fixed point (position rounded to 1/4096 pixel), blended
-//    in 32-bit integers: at a texel centre the weights are exactly (4096, 0), so the
-//    texel comes back bit-exact;
+//  - the position is rounded to 1/4096 texel and turned into four 14-bit weights that
+//    sum to exactly 2^14, blended in 32-bit integers (SSE2: all channels of a pixel in
+//    two pmaddwd); at a texel centre the weights are (2^14, 0, 0, 0), so the texel
+//    comes back bit-exact;
 //  - clamping to the edge is only done for triangles whose source footprint reaches
 //    the outermost half texel (a template flag, not a per-pixel branch), and the channel
 //    count is a template parameter;
@@ -21,6 +22,14 @@
 #include <cstring>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MIEN_WARP_AVX2 1
+#endif
+
 #include "mien/warp.h"
 
 namespace mien {
@@ -29,6 +38,8 @@ namespace {
 constexpr int kPositionFractionBits = 32;
 constexpr int kWeightBits = 12;
 constexpr std::uint32_t kWeightOne = 1u << kWeightBits;
+constexpr int kBlendBits = 14;
+constexpr std::uint32_t kBlendOne = 1u << kBlendBits;
 constexpr double kPositionOne = 4294967296.0;  // 2^32
 /// Added to the walked position once per span, so that cutting it to kWeightBits
 /// rounds to the nearest weight instead of truncating (halves the position error).
@@ -59,45 +70,268 @@ bool triangle_map(const Vec2 from[3], const Vec2 to[3], AffineMap& m) {
   return true;
 }
 
-std::int64_t to_fixed(double v) { return static_cast<std::int64_t>(std::llround(v * kPositionOne)); }
+/// 32.32 fixed point, rounded to nearest (inline; std::llround is a library call, and
+/// this runs twice per span).
+std::int64_t to_fixed(double v) {
+  const double scaled = v * kPositionOne;
+  return static_cast<std::int64_t>(scaled < 0.0 ? scaled - 0.5 : scaled + 0.5);
+}
 
-/// One destination row [x_begin, x_end) of a triangle, sampled from `src`.
-/// Clamp = false requires every sampled position to lie in [0, W-1) x [0, H-1)
-/// (texel space), so that all four texels exist.
+/// Bilinear weights of the four texels around a position with fractions fx, fy
+/// (kWeightBits each), as 14-bit integers that sum to exactly 2^14: at a texel centre
+/// (fx = fy = 0) the first weight is 2^14 and the texel comes back unchanged.
+struct BilinearWeights {
+  std::uint32_t w00, w01, w10, w11;
+};
+inline BilinearWeights bilinear_weights(std::uint32_t fx, std::uint32_t fy) {
+  static_assert(kWeightBits == 12, "the weights below are 14-bit products of 12-bit fractions");
+  const std::uint32_t w11 = (fx * fy) >> 10;
+  const std::uint32_t w01 = (fx << 2) - w11, w10 = (fy << 2) - w11;
+  return {kBlendOne - w01 - w10 - w11, w01, w10, w11};
+}
+
+/// Where the source's texels are. Copied into locals before a span so the compiler
+/// need not reload them after every byte store (uint8_t stores may alias anything).
+struct TexelGrid {
+  const std::uint8_t* base;
+  std::size_t stride;
+  int max_x, max_y;
+  explicit TexelGrid(const Image& src)
+      : base(src.pixels.data()), stride(src.stride()), max_x(src.width - 1), max_y(src.height - 1) {}
+};
+
+/// The four texels of the sample at (u, v), clamped to the image when Clamp.
 template <int C, bool Clamp>
-void warp_span(const Image& src, std::uint8_t* out, int count, std::int64_t u, std::int64_t v, std::int64_t du,
-               std::int64_t dv) {
-  const std::uint8_t* const base = src.pixels.data();
-  const std::size_t stride = src.stride();
-  const int max_x = src.width - 1, max_y = src.height - 1;
-  for (int n = 0; n < count; ++n, out += C, u += du, v += dv) {
-    int ix = static_cast<int>(u >> kPositionFractionBits);
-    int iy = static_cast<int>(v >> kPositionFractionBits);
-    const std::uint32_t fx = static_cast<std::uint32_t>(u >> (kPositionFractionBits - kWeightBits)) & (kWeightOne - 1);
-    const std::uint32_t fy = static_cast<std::uint32_t>(v >> (kPositionFractionBits - kWeightBits)) & (kWeightOne - 1);
-    const std::uint8_t *p00, *p01, *p10, *p11;
+struct TexelQuad {
+  const std::uint8_t *p00, *p01, *p10, *p11;
+  BilinearWeights w;
+  TexelQuad(const TexelGrid g, std::int64_t u, std::int64_t v) {
+    const int ix = static_cast<int>(u >> kPositionFractionBits);
+    const int iy = static_cast<int>(v >> kPositionFractionBits);
+    const auto fx = static_cast<std::uint32_t>(u >> (kPositionFractionBits - kWeightBits)) & (kWeightOne - 1);
+    const auto fy = static_cast<std::uint32_t>(v >> (kPositionFractionBits - kWeightBits)) & (kWeightOne - 1);
+    w = bilinear_weights(fx, fy);
     if constexpr (Clamp) {
-      const int x0 = std::clamp(ix, 0, max_x), x1 = std::clamp(ix + 1, 0, max_x);
-      const int y0 = std::clamp(iy, 0, max_y), y1 = std::clamp(iy + 1, 0, max_y);
-      const std::uint8_t* r0 = base + static_cast<std::size_t>(y0) * stride;
-      const std::uint8_t* r1 = base + static_cast<std::size_t>(y1) * stride;
+      const int x0 = std::clamp(ix, 0, g.max_x), x1 = std::clamp(ix + 1, 0, g.max_x);
+      const int y0 = std::clamp(iy, 0, g.max_y), y1 = std::clamp(iy + 1, 0, g.max_y);
+      const std::uint8_t* r0 = g.base + static_cast<std::size_t>(y0) * g.stride;
+      const std::uint8_t* r1 = g.base + static_cast<std::size_t>(y1) * g.stride;
       p00 = r0 + x0 * C;
       p01 = r0 + x1 * C;
       p10 = r1 + x0 * C;
       p11 = r1 + x1 * C;
     } else {
-      p00 = base + static_cast<std::size_t>(iy) * stride + ix * C;
+      p00 = g.base + static_cast<std::size_t>(iy) * g.stride + ix * C;
       p01 = p00 + C;
-      p10 = p00 + stride;
+      p10 = p00 + g.stride;
       p11 = p10 + C;
     }
-    const std::uint32_t gx = kWeightOne - fx, gy = kWeightOne - fy;
-    for (int c = 0; c < C; ++c) {
-      const std::uint32_t top = p00[c] * gx + p01[c] * fx;
-      const std::uint32_t bottom = p10[c] * gx + p11[c] * fx;
-      out[c] = static_cast<std::uint8_t>((top * gy + bottom * fy + (1u << (2 * kWeightBits - 1))) >> (2 * kWeightBits));
+  }
+};
+
+#if defined(MIEN_WARP_AVX2)
+/// Eight consecutive pixels of an unclamped span with AVX2 (chosen at run time; the
+/// build itself targets plain x86-64): positions and weights for eight lanes at once,
+/// texels by gather, and the same integer arithmetic as the one-pixel loop, so the
+/// result is bit-identical to it. The 64-bit positions of pixels {0,1,4,5} are in
+/// u_a/v_a and of {2,3,6,7} in u_b/v_b, so one shuffle_ps of the pair yields their
+/// 32-bit halves in pixel order. Returns the pixels as RGBx words: 0-3 in the low
+/// half, 4-7 in the high half.
+template <int C>
+__attribute__((target("avx2"), always_inline)) inline __m256i blend_eight(const TexelGrid& g, __m256i u_a,
+                                                                           __m256i u_b, __m256i v_a, __m256i v_b) {
+  const __m256i fraction_mask = _mm256_set1_epi32(static_cast<int>(kWeightOne - 1));
+  const __m256i rounding = _mm256_set1_epi32(1 << (kBlendBits - 1));
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i ix = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(u_a), _mm256_castsi256_ps(u_b), _MM_SHUFFLE(3, 1, 3, 1)));
+  const __m256i iy = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(v_a), _mm256_castsi256_ps(v_b), _MM_SHUFFLE(3, 1, 3, 1)));
+  const __m256i u_low = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(u_a), _mm256_castsi256_ps(u_b), _MM_SHUFFLE(2, 0, 2, 0)));
+  const __m256i v_low = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(v_a), _mm256_castsi256_ps(v_b), _MM_SHUFFLE(2, 0, 2, 0)));
+  const __m256i fx = _mm256_and_si256(_mm256_srli_epi32(u_low, kPositionFractionBits - kWeightBits), fraction_mask);
+  const __m256i fy = _mm256_and_si256(_mm256_srli_epi32(v_low, kPositionFractionBits - kWeightBits), fraction_mask);
+  // bilinear_weights(), eight at a time.
+  const __m256i w11 = _mm256_srli_epi32(_mm256_mullo_epi32(fx, fy), 10);
+  const __m256i w01 = _mm256_sub_epi32(_mm256_slli_epi32(fx, 2), w11);
+  const __m256i w10 = _mm256_sub_epi32(_mm256_slli_epi32(fy, 2), w11);
+  const __m256i w00 = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_set1_epi32(static_cast<int>(kBlendOne)), w01),
+                                       _mm256_add_epi32(w10, w11));
+  const __m256i w_top = _mm256_or_si256(w00, _mm256_slli_epi32(w01, 16));
+  const __m256i w_bottom = _mm256_or_si256(w10, _mm256_slli_epi32(w11, 16));
+
+  const __m256i offset = _mm256_add_epi32(
+      _mm256_mullo_epi32(iy, _mm256_set1_epi32(static_cast<int>(g.stride))),
+      C == 3 ? _mm256_add_epi32(ix, _mm256_add_epi32(ix, ix)) : _mm256_slli_epi32(ix, 2));
+  // For RGB the right-hand texels are read one byte early (so their 4-byte word ends
+  // inside the image) and shifted down.
+  constexpr int right = C == 3 ? C - 1 : C;
+  const __m256i t00 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base), offset, 1);
+  const __m256i t10 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride), offset, 1);
+  __m256i t01 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + right), offset, 1);
+  __m256i t11 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride + right), offset, 1);
+  if constexpr (C == 3) {
+    t01 = _mm256_srli_epi32(t01, 8);
+    t11 = _mm256_srli_epi32(t11, 8);
+  }
+  // (p00, p01) and (p10, p11) byte pairs per channel, widened to 16 bits: one
+  // register per pixel pair (k, k+4), as the one-pixel loop has per pixel.
+  const __m256i top_lo = _mm256_unpacklo_epi8(t00, t01), top_hi = _mm256_unpackhi_epi8(t00, t01);
+  const __m256i bot_lo = _mm256_unpacklo_epi8(t10, t11), bot_hi = _mm256_unpackhi_epi8(t10, t11);
+#define MIEN_BLEND_PAIR(top_pairs, bottom_pairs, selector)                                                       \
+  _mm256_srli_epi32(                                                                                            \
+      _mm256_add_epi32(_mm256_add_epi32(_mm256_madd_epi16(top_pairs, _mm256_shuffle_epi32(w_top, selector)),       \
+                                        _mm256_madd_epi16(bottom_pairs, _mm256_shuffle_epi32(w_bottom, selector))), \
+                       rounding),                                                                                \
+      kBlendBits)
+  const __m256i s0 = MIEN_BLEND_PAIR(_mm256_unpacklo_epi8(top_lo, zero), _mm256_unpacklo_epi8(bot_lo, zero), 0x00);
+  const __m256i s1 = MIEN_BLEND_PAIR(_mm256_unpackhi_epi8(top_lo, zero), _mm256_unpackhi_epi8(bot_lo, zero), 0x55);
+  const __m256i s2 = MIEN_BLEND_PAIR(_mm256_unpacklo_epi8(top_hi, zero), _mm256_unpacklo_epi8(bot_hi, zero), 0xAA);
+  const __m256i s3 = MIEN_BLEND_PAIR(_mm256_unpackhi_epi8(top_hi, zero), _mm256_unpackhi_epi8(bot_hi, zero), 0xFF);
+#undef MIEN_BLEND_PAIR
+  return _mm256_packus_epi16(_mm256_packs_epi32(s0, s1), _mm256_packs_epi32(s2, s3));
+}
+
+/// An unclamped span of at least 8 pixels, eight at a time. RGB stores 16 bytes per
+/// half (12 pixel bytes + 4 spilled into the next pixels, which are written next);
+/// the last group is placed to end exactly at the span's end (overlapping the one
+/// before it, which rewrites the same values) and stores exactly.
+template <int C>
+__attribute__((target("avx2"))) void warp_span_avx2(const TexelGrid g, std::uint8_t* out, int count, std::int64_t u,
+                                                    std::int64_t v, std::int64_t du, std::int64_t dv) {
+  static_assert(C == 3 || C == 4);
+  const __m256i compact = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5, 6,
+                                           8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  // (A lambda would not inherit the avx2 target, hence the macro.)
+#define MIEN_POSITIONS(p, d, a, b)                                  \
+  a = _mm256_set_epi64x(p + 5 * d, p + 4 * d, p + d, p);            \
+  b = _mm256_set_epi64x(p + 7 * d, p + 6 * d, p + 3 * d, p + 2 * d)
+  __m256i u_a, u_b, v_a, v_b;
+  MIEN_POSITIONS(u, du, u_a, u_b);
+  MIEN_POSITIONS(v, dv, v_a, v_b);
+  const __m256i u_step = _mm256_set1_epi64x(8 * du), v_step = _mm256_set1_epi64x(8 * dv);
+  int n = 0;
+  // Groups followed by at least 2 more pixels (RGB's spill), stored in full.
+  for (; n + 8 + (C == 3 ? 2 : 0) <= count; n += 8, out += 8 * C) {
+    __m256i packed = blend_eight<C>(g, u_a, u_b, v_a, v_b);
+    u_a = _mm256_add_epi64(u_a, u_step);
+    u_b = _mm256_add_epi64(u_b, u_step);
+    v_a = _mm256_add_epi64(v_a, v_step);
+    v_b = _mm256_add_epi64(v_b, v_step);
+    if constexpr (C == 4) {
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), packed);
+    } else {
+      packed = _mm256_shuffle_epi8(packed, compact);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 12), _mm256_extracti128_si256(packed, 1));
     }
   }
+  if (n == count) return;
+  // The last eight pixels.
+  const int last = count - 8;
+  out += (last - n) * C;
+  const std::int64_t u_last = u + last * du, v_last = v + last * dv;
+  MIEN_POSITIONS(u_last, du, u_a, u_b);
+  MIEN_POSITIONS(v_last, dv, v_a, v_b);
+#undef MIEN_POSITIONS
+  __m256i packed = blend_eight<C>(g, u_a, u_b, v_a, v_b);
+  if constexpr (C == 4) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), packed);
+  } else {
+    packed = _mm256_shuffle_epi8(packed, compact);
+    const __m128i high = _mm256_extracti128_si256(packed, 1);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));  // spill rewritten below
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + 12), high);
+    const auto tail = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(high, 8)));
+    std::memcpy(out + 20, &tail, 4);
+  }
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+/// One destination row of `count` pixels, sampled from `src` along the walk (u, v) +
+/// n (du, dv). Clamp = false requires every sampled position to lie in
+/// [0, W-1) x [0, H-1) (texel space), so that all four texels exist.
+template <int C, bool Clamp>
+void warp_span(const TexelGrid grid, std::uint8_t* out, int count, std::int64_t u, std::int64_t v,
+               const std::int64_t du, const std::int64_t dv) {
+#if defined(MIEN_WARP_AVX2)
+  if constexpr (!Clamp && (C == 3 || C == 4)) {
+    if (count >= 8 && cpu_has_avx2()) {
+      warp_span_avx2<C>(grid, out, count, u, v, du, dv);
+      return;
+    }
+  }
+#endif
+#if defined(__SSE2__)
+  if constexpr (C == 3 || C == 4) {
+    // All channels of a pixel at once: texels interleaved as (p00, p01) and (p10, p11)
+    // 16-bit pairs, and pmaddwd applies two weights per channel in one instruction.
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i rounding = _mm_set1_epi32(1 << (kBlendBits - 1));
+    const auto load4 = [](const std::uint8_t* p) {
+      std::uint32_t bits;
+      std::memcpy(&bits, p, 4);
+      return _mm_cvtsi32_si128(static_cast<int>(bits));
+    };
+    const auto load3 = [&](const std::uint8_t* p) {
+      if constexpr (C == 4) return load4(p);
+      std::uint16_t low;
+      std::memcpy(&low, p, 2);
+      return _mm_cvtsi32_si128(static_cast<int>(low | (std::uint32_t{p[2]} << 16)));
+    };
+    for (int n = 0; n < count; ++n, out += C, u += du, v += dv) {
+      const TexelQuad<C, Clamp> q(grid, u, v);
+      // Without clamping p01 and p11 are right neighbours, so p00 and p10 can be read
+      // as 4 bytes; p01 and p11 are read 3 bytes deep (4 for RGBA).
+      const __m128i t0 = Clamp ? load3(q.p00) : load4(q.p00), b0 = Clamp ? load3(q.p10) : load4(q.p10);
+      const __m128i top = _mm_unpacklo_epi8(_mm_unpacklo_epi8(t0, load3(q.p01)), zero);
+      const __m128i bottom = _mm_unpacklo_epi8(_mm_unpacklo_epi8(b0, load3(q.p11)), zero);
+      const __m128i w_top = _mm_set1_epi32(static_cast<int>(q.w.w00 | (q.w.w01 << 16)));
+      const __m128i w_bottom = _mm_set1_epi32(static_cast<int>(q.w.w10 | (q.w.w11 << 16)));
+      __m128i sum = _mm_add_epi32(_mm_madd_epi16(top, w_top), _mm_madd_epi16(bottom, w_bottom));
+      sum = _mm_srli_epi32(_mm_add_epi32(sum, rounding), kBlendBits);
+      sum = _mm_packus_epi16(_mm_packs_epi32(sum, sum), zero);
+      const auto bits = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sum));
+      // RGB: a 4-byte store spills into the next pixel of the span, which is written
+      // next anyway; only the span's last pixel gets an exact 3-byte store.
+      if (C == 4 || n + 1 < count)
+        std::memcpy(out, &bits, 4);
+      else
+        std::memcpy(out, &bits, 3);
+    }
+    return;
+  }
+#endif
+  for (int n = 0; n < count; ++n, out += C, u += du, v += dv) {
+    const TexelQuad<C, Clamp> q(grid, u, v);
+    for (int c = 0; c < C; ++c)
+      out[c] = static_cast<std::uint8_t>(
+          (q.p00[c] * q.w.w00 + q.p01[c] * q.w.w01 + q.p10[c] * q.w.w10 + q.p11[c] * q.w.w11 +
+           (1u << (kBlendBits - 1))) >>
+          kBlendBits);
+  }
+}
+
+/// Narrows [a, b) to the steps n at which start + n*step stays inside [lo, hi], with a
+/// step of safety on each side against rounding.
+void narrow_to_interior(double start, double step, double lo, double hi, int& a, int& b) {
+  if (step == 0.0) {
+    if (start < lo || start > hi) b = a;
+    return;
+  }
+  double n_lo = (lo - start) / step, n_hi = (hi - start) / step;
+  if (n_lo > n_hi) std::swap(n_lo, n_hi);
+  // Truncation instead of ceil/floor (library calls without SSE4.1); the extra step
+  // on the left only makes the unchecked part one pixel shorter.
+  if (n_lo > -1.0) a = std::max(a, static_cast<int>(std::min(n_lo, 1e9)) + 2);
+  if (n_hi < 1e9) b = std::min(b, n_hi < 0.0 ? 0 : static_cast<int>(n_hi));
 }
 
 template <int C>
@@ -134,15 +368,31 @@ void warp_triangle_rows(const Image& src, const Vec2 from[3], const Vec2 to[3], 
                         v_hi <= src.height - 1 - kMargin;
 
   const std::int64_t du = to_fixed(m.ux), dv = to_fixed(m.vx);
+  const TexelGrid grid(src);
+  const double u_max = src.width - 1 - kMargin, v_max = src.height - 1 - kMargin;
   detail::rasterize_spans(to[0], to[1], to[2], dst.width, row_begin, row_end, [&](int y, int x0, int x1) {
     const double px = x0 + 0.5, py = y + 0.5;
-    const std::int64_t u = to_fixed(m.ux * px + m.uy * py + m.u0) + kWeightRounding;
-    const std::int64_t v = to_fixed(m.vx * px + m.vy * py + m.v0) + kWeightRounding;
+    const double u_start = m.ux * px + m.uy * py + m.u0, v_start = m.vx * px + m.vy * py + m.v0;
+    const std::int64_t u = to_fixed(u_start) + kWeightRounding;
+    const std::int64_t v = to_fixed(v_start) + kWeightRounding;
+    const int count = x1 - x0;
     std::uint8_t* out = dst.row(y) + x0 * C;
-    if (interior)
-      warp_span<C, false>(src, out, x1 - x0, u, v, du, dv);
-    else
-      warp_span<C, true>(src, out, x1 - x0, u, v, du, dv);
+    if (interior) {
+      warp_span<C, false>(grid, out, count, u, v, du, dv);
+      return;
+    }
+    // Only the part of the span whose samples come near the source's edge needs
+    // clamping: [0, a) and [b, count) clamp, [a, b) runs unchecked.
+    int a = 0, b = count;
+    narrow_to_interior(u_start, m.ux, kMargin, u_max, a, b);
+    narrow_to_interior(v_start, m.vx, kMargin, v_max, a, b);
+    if (a >= b) {
+      warp_span<C, true>(grid, out, count, u, v, du, dv);
+      return;
+    }
+    warp_span<C, true>(grid, out, a, u, v, du, dv);
+    warp_span<C, false>(grid, out + a * C, b - a, u + a * du, v + a * dv, du, dv);
+    warp_span<C, true>(grid, out + b * C, count - b, u + b * du, v + b * dv, du, dv);
   });
 }
 

@@ -67,7 +67,7 @@ std::vector<SmilePair> population(const std::vector<double>& strengths, bool var
     const double u = static_cast<double>(i);
     const FaceFrame n = photo(300 + 7 * u, 340 - 3 * u, vary_size ? 60 + 4 * u : 60, vary_tilt ? 0.02 * u - 0.1 : 0);
     const FaceFrame s = photo(310 - 2 * u, 330 + 5 * u, vary_size ? 66 - 3 * u : 60, vary_tilt ? 0.15 - 0.03 * u : 0);
-    char id[8];
+    char id[24];
     std::snprintf(id, sizeof id, "%03zu", i);
     out.push_back({id, place(t, n), place(add(t, smile_displacement(strengths[i])), s)});
   }
@@ -104,7 +104,7 @@ TEST_CASE("smile_frame_errors: truth gives 0, a known offset its exact distance,
   const FaceFrame a = FaceFrame::of(off);
   const FaceFrame b = photo(90, 400, 80, 0.3);
   const auto e2 = mien::smile_frame_errors(b.from_normalized(a.to_normalized(off)), real);
-  for (std::size_t i = 0; i < e.size(); ++i) CHECK(e2[i] == doctest::Approx(e[i]).epsilon(1e-9).scale(1e-9));
+  for (std::size_t i = 0; i < e.size(); ++i) CHECK(std::abs(e2[i] - e[i]) < 1e-9);
   CHECK_THROWS_AS(mien::smile_frame_errors(Shape(29), real), mien::DataError);
 }
 
@@ -160,8 +160,11 @@ TEST_CASE("paper predictor: exact when everyone smiles alike, whatever the photo
   CHECK(none.summary.subjects == 6);
   CHECK(none.per_subject[0][18] == doctest::Approx(std::hypot(0.06, 0.12)).epsilon(1e-12));
   CHECK(none.per_subject[0][0] < 1e-12);
-  // Tilted and resized photos: frames without rotation or scale get it wrong.
-  CHECK(find(rs, "paper-no-rotation").summary.mean > 1e-3);
+  // Tilted and resized photos: frames without rotation or scale get it wrong. Without
+  // rotation only to second order: the mean of the tilt-induced motions is nearly a rigid
+  // rotation of the whole face, which the predicted smile's own frame takes out again.
+  CHECK(find(rs, "paper-no-rotation").summary.mean > 1e-4);
+  CHECK(find(rs, "paper-no-rotation").summary.mean < 0.1 * find(rs, "none").summary.mean);
   CHECK(find(rs, "paper-no-scale").summary.mean > 1e-3);
   // ...and right when nothing is tilted or resized.
   const auto level = mien::evaluate_cross_validation(population({1, 1, 1, 1}, false, false),

@@ -134,7 +134,7 @@ TEST_CASE("mesh: Delaunay with collinear border anchors and cocircular lattices"
     const std::vector<Vec2> v = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {1, 1}, {2, -1}};
     const auto tris = mien::delaunay_triangulation(v);
     check_delaunay(v, tris);
-    CHECK(tris.size() == 2 * 6 - 6 - 2);
+    CHECK(tris.size() == 2 * 6 - 4 - 2);  // (1,0) and (2,0) lie inside the hull
   }
 }
 
@@ -198,15 +198,18 @@ TEST_CASE("mesh: a closed mouth (coincident inner-lip points) still triangulates
 TEST_CASE("mesh: a face near the image corner keeps its ring inside and covers the image") {
   const int w = 300, h = 300;
   auto face = mien::test::neutral_face(w, h);
-  for (Vec2& p : face) p -= Vec2{110, 100};  // the brows close to the top-left corner
+  for (Vec2& p : face) p -= Vec2{100, 100};  // the brows 8 pixels from the top-left corner
   const mien::Mesh mesh = mien::build_face_mesh(face, w, h);
-  for (std::size_t k = 30; k < mesh.vertices.size(); ++k) {
-    CHECK(mesh.vertices[k].x >= 0);
-    CHECK(mesh.vertices[k].y >= 0);
-    CHECK(mesh.vertices[k].x <= w);
-    CHECK(mesh.vertices[k].y <= h);
+  int clipped = 0;
+  for (std::size_t k = 30; k + 8 < mesh.vertices.size(); ++k) {  // ring anchors
+    const Vec2 p = mesh.vertices[k];
+    CHECK(p.x >= 1);
+    CHECK(p.y >= 1);
+    CHECK(p.x <= w - 1);
+    CHECK(p.y <= h - 1);
+    clipped += p.x == 1 || p.y == 1;
   }
-  CHECK(mesh.vertices.size() < 50);  // clipped ring anchors that crowd the border are dropped
+  CHECK(clipped >= 2);
   CHECK(total_area(mesh.vertices, mesh.triangles) == doctest::Approx(double(w) * h).epsilon(1e-12));
   check_delaunay(mesh.vertices, mesh.triangles);
 }

@@ -123,7 +123,10 @@ TEST_CASE("sigma: the search spans the input distances and picks the table's min
   for (std::size_t k = 0; k < s.table.size(); ++k) {
     CAPTURE(s.table[k].sigma);
     if (k > 0) CHECK(s.table[k].condition_number > s.table[k - 1].condition_number);
-    CHECK(s.table[k].usable == (s.table[k].condition_number <= mien::kMaxRbfConditionNumber));
+    CHECK(s.table[k].usable == (s.table[k].condition_estimate <= mien::kMaxRbfConditionNumber));
+    // The 1-norm estimate and the 2-norm condition agree within a factor m.
+    CHECK(s.table[k].condition_estimate <= 31.0 * 2.0 * s.table[k].condition_number);
+    CHECK(s.table[k].condition_number <= 31.0 * 2.0 * s.table[k].condition_estimate);
     if (!s.table[k].usable) CHECK(std::isinf(s.table[k].loo_rms));
   }
 }

@@ -3,6 +3,7 @@
 // images and meshes, and the GPU-vs-CPU parity measurement.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -18,14 +19,16 @@
 
 namespace mien::gl::test {
 
-/// The test process's context, created on first use and kept current. Failing to get
-/// one fails the test (OSMesa is a declared dependency, not an optional one).
+/// The test process's context, created on first use and made current on every call
+/// (warp_image_headless makes its own context current). Failing to get one fails the
+/// test: OSMesa is a declared dependency, not an optional one.
 inline OsMesaContext& context() {
   static OsMesaContext* instance = [] {
     auto* c = new OsMesaContext();  // never destroyed: Mesa may tear down first at exit
     MESSAGE("GL context: " << c->description());
     return c;
   }();
+  instance->make_current();
   return *instance;
 }
 
@@ -79,12 +82,13 @@ inline std::vector<Vec2> random_expression(const Mesh& mesh, int width, int heig
 /// moved vertex covers, by the CPU's own rasterizer) and the rest.
 struct Parity {
   std::size_t inside = 0;          ///< pixels in the warped area
+  std::size_t exact = 0;           ///< of those, equal in every channel
   std::size_t within_one = 0;      ///< of those, every channel within 1 level
   std::size_t over_one = 0;        ///< of those, some channel more than 1 level apart
   int max_difference = 0;          ///< inside, over channels
   std::size_t outside = 0;
   std::size_t outside_unequal = 0;  ///< outside pixels that differ at all
-  double percent_within_one() const { return inside ? 100.0 * within_one / inside : 100.0; }
+  double percent_within_one() const { return inside ? 100.0 * static_cast<double>(within_one) / static_cast<double>(inside) : 100.0; }
 };
 
 inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vector<Vec2>& from,
@@ -105,6 +109,7 @@ inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vect
       for (int c = 0; c < cpu.channels; ++c) d = std::max(d, std::abs(gpu.at(x, y, c) - cpu.at(x, y, c)));
       if (warped[static_cast<std::size_t>(y) * cpu.width + x]) {
         ++p.inside;
+        if (d == 0) ++p.exact;
         if (d <= 1) ++p.within_one; else ++p.over_one;
         p.max_difference = std::max(p.max_difference, d);
       } else {
@@ -113,6 +118,22 @@ inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vect
       }
     }
   return p;
+}
+
+/// "" when equal, else where and how two images first differ (for INFO on a CHECK).
+inline std::string first_difference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+    return "sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) + "x" +
+           std::to_string(a.channels) + " vs " + std::to_string(b.width) + "x" + std::to_string(b.height) +
+           "x" + std::to_string(b.channels);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < a.channels; ++c)
+        if (a.at(x, y, c) != b.at(x, y, c))
+          return "first difference at (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
+                 std::to_string(c) + ": " + std::to_string(a.at(x, y, c)) + " vs " +
+                 std::to_string(b.at(x, y, c));
+  return "";
 }
 
 /// |gpu - cpu| per channel scaled by 64 (so a 1-level difference is visible), for

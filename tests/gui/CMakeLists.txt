@@ -1,1 +1,9 @@
-# GUI tests under Xvfb (label gui).
+# GUI tests under Xvfb (label gui): the real `mien` window driven by xdotool.
+# The script re-runs itself under xvfb-run and exits 77 (skipped) when xvfb-run,
+# xdotool or ImageMagick is missing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "gui: annotate_mix_save" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_annotate_mix.py)
+  set_tests_properties("gui: annotate_mix_save" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240
+    ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
+endif()

@@ -158,6 +158,12 @@ std::vector<std::string> neutral_feature_names();
 /// inner leave-one-out CV on the training subjects over a fixed grid.
 PredictorSpec adaptive_predictor(const Schema& schema = Schema::fcp30());
 
+/// `paper-regressed`: per displacement coordinate c, d_c = mean_c + k * b_c * (n_c - nbar_c)
+/// where n is the test neutral's normalized coordinate, b_c the least-squares slope over
+/// the training subjects and the shrink k in {0, .25, .5, .75, 1} chosen by 5-fold CV
+/// inside the training subjects (nested; k = 0 is the paper's pipeline).
+PredictorSpec regressed_predictor(const Schema& schema = Schema::fcp30());
+
 // ---------------------------------------------------------------------------------------
 // Runs
 
@@ -180,7 +186,8 @@ std::vector<PredictorResult> evaluate_split(const std::vector<SmilePair>& train,
                                             const std::vector<PredictorSpec>& predictors,
                                             const Schema& schema = Schema::fcp30());
 
-/// The standard predictor list: none, paper and its ablations, paper-adaptive, then per
+/// The standard predictor list: none, paper and its ablations, paper-adaptive,
+/// paper-regressed, then per
 /// model kind `<kind>` and `<kind>@best-degree`.
 std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& model_kinds,
                                                const Schema& schema = Schema::fcp30());

@@ -5,7 +5,13 @@
 // theta  = inclination of the line p12 -> p14 against the image horizontal, measured in
 //          the paper's y-up convention (counter-clockwise positive as seen on screen).
 // origin = one base below the midpoint of p12 and p14, along the face's own vertical
-//          axis (roughly the nose top), in pixels.
+//          axis (roughly the nose top), in pixels:
+//            origin = mid + base * (sin theta, cos theta)      (pixels, y down)
+//          i.e. mid + base * (sin theta, -cos theta) in the paper's y-up frame. The paper
+//          prints (x0 - base sin theta, y0 - base cos theta); its x sign matches a theta
+//          measured clockwise. With our counter-clockwise theta, a face turned +10 deg on
+//          screen has its chin (and origin) swung to the image right, as it must be
+//          (tested with an explicitly rotated face in test_face_frame.cpp).
 // Normalized coordinates: x along the eye line (towards image-right), y up along the
 // face, in units of base. The midpoint of the inner eye corners is (0, 1).
 //
@@ -22,11 +28,14 @@ struct FaceFrame {
   double base = 1.0;      ///< pixels
   double theta = 0.0;     ///< radians, y-up convention
 
-  /// Frame of a shape in pixels. DataError when the frame points coincide (base below
-  /// 1e-6 px) or any coordinate is not finite.
+  /// Frame of a shape in pixels (needs at least the schema's frame points; all points
+  /// are checked). DataError when the frame points coincide (base below 1e-6 px), the
+  /// shape is too short, or any coordinate is not finite.
   static FaceFrame of(const Shape& pixels, const Schema& schema = Schema::fcp30());
 
+  /// Pixels -> normalized: translate by -origin, rotate by -theta, divide by base, y up.
   Vec2 to_normalized(Vec2 pixel) const;
+  /// Normalized -> pixels, the exact inverse (eqs. 6-8).
   Vec2 from_normalized(Vec2 normalized) const;
   Shape to_normalized(const Shape& pixels) const;
   Shape from_normalized(const Shape& normalized) const;
@@ -37,13 +46,17 @@ std::vector<double> flatten(const Shape& s);
 Shape unflatten(const std::vector<double>& v);
 
 /// The paper's steps per expressive/neutral pair: both normalized in their *own* frame,
-/// displacement = expressive - neutral (normalized units), 2N values.
+/// displacement = expressive - neutral (normalized units), 2N values (x0, y0, x1, ...).
+/// Standardization (dividing by per-coordinate spreads) belongs to the model, not here.
+/// DataError when either shape is not schema.size() points or its frame is degenerate.
 std::vector<double> normalized_displacement(const Shape& neutral_pixels,
                                             const Shape& expressive_pixels,
                                             const Schema& schema = Schema::fcp30());
 
 /// Eqs. 5-8: add a normalized displacement (already de-standardized) to the neutral
 /// face's normalized coordinates, de-normalize with the neutral face's frame. Pixels.
+/// Commutes with similarity transforms of the neutral face (rotation, scale, shift).
+/// DataError for a wrong size, a non-finite value or a degenerate neutral frame.
 Shape apply_normalized_displacement(const Shape& neutral_pixels,
                                     const std::vector<double>& displacement,
                                     const Schema& schema = Schema::fcp30());

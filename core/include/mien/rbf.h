@@ -19,12 +19,16 @@ struct RbfTrainReport {
   double sigma = 0.0;
   double min_input_distance = 0.0;  ///< the paper's guidance range for sigma
   double max_input_distance = 0.0;
-  double condition_number = 0.0;    ///< 2-norm condition of A (from its SVD)
+  double condition_number = 0.0;    ///< 2-norm condition of A, exact (from its SVD)
+  /// 1-norm condition estimate from the LU factors (LAPACK dgecon's estimator): what
+  /// the singularity check uses, because it costs ~5 us where the SVD costs ~90 us.
+  /// Within a factor m of condition_number.
+  double condition_estimate = 0.0;
   double max_training_error = 0.0;  ///< max |s(x_i) - f_i| after the solve, target units
   double seconds = 0.0;             ///< wall time of the training
 };
 
-/// Above this 2-norm condition number the system counts as numerically singular:
+/// Above this condition estimate the system counts as numerically singular:
 /// the solve would lose all but ~3 of double's 16 digits, so "exact interpolation"
 /// would no longer mean anything.
 inline constexpr double kMaxRbfConditionNumber = 1e13;
@@ -35,7 +39,8 @@ class RbfNetwork {
   /// inputs: m x n (one training input per row), targets: m x n'. One shared sigma.
   /// DataError when m == 0, sizes disagree, any value is non-finite, sigma <= 0 or
   /// non-finite, two inputs coincide (naming the rows), or A is numerically singular
-  /// (condition number above kMaxRbfConditionNumber, reported in the message).
+  /// (condition estimate above kMaxRbfConditionNumber, reported in the message).
+  /// The exact 2-norm condition number (an SVD) is computed only when `report` is given.
   static RbfNetwork train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
                           double sigma, RbfTrainReport* report = nullptr);
   /// Rebuilds a trained network from stored parts (model files): centres m x n,

@@ -30,7 +30,8 @@ Eigen::MatrixXd leave_one_out_residuals(const Eigen::MatrixXd& inputs,
 struct SigmaScore {
   double sigma = 0.0;
   double loo_rms = 0.0;           ///< RMS of all LOO residual entries (target units); inf if unusable
-  double condition_number = 0.0;  ///< of the full system A at this sigma
+  double condition_number = 0.0;  ///< 2-norm, of the full system A at this sigma
+  double condition_estimate = 0.0;  ///< LU 1-norm estimate (decides `usable`)
   bool usable = false;            ///< false when the system is numerically singular
 };
 

@@ -63,10 +63,15 @@ struct TrainingSet {
   std::string provenance;
   std::vector<Subject> subjects;
   std::vector<DerivedSample> samples;
+  /// The file this set was read from (read_training_set fills it); only used to name
+  /// the file in messages. Empty for a set built in memory.
+  std::filesystem::path file;
 
   /// Every complete, labelled expressive annotation (against its subject's neutral)
-  /// and every derived sample, as displacements. DataError naming the entry when a
-  /// used annotation is incomplete or its face frame is degenerate.
+  /// and every derived sample, as displacements. Unlabelled entries are skipped. DataError
+  /// naming the file and entry when a labelled entry or its subject's neutral is
+  /// incomplete, or a face frame is degenerate, e.g.
+  /// "set.json: subjects[2].expressive[0]: annotation has 12 of 30 points (subject \"anna\")".
   std::vector<TrainingSample> training_samples(const Schema& schema = Schema::fcp30()) const;
 };
 
