@@ -45,6 +45,18 @@ void BM_Rbn1Train(benchmark::State& state) {
 }
 BENCHMARK(BM_Rbn1Train)->Unit(benchmark::kMicrosecond);
 
+void BM_Rbn1TrainWithReport(benchmark::State& state) {
+  // Plus the report: the exact 2-norm condition number (an SVD) and the training error.
+  const auto& d = data();
+  for (auto _ : state) {
+    mien::RbfTrainReport report;
+    auto net = mien::RbfNetwork::train(d.inputs, d.targets, 0.5, &report);
+    benchmark::DoNotOptimize(net.weights().data());
+    benchmark::DoNotOptimize(report.condition_number);
+  }
+}
+BENCHMARK(BM_Rbn1TrainWithReport)->Unit(benchmark::kMicrosecond);
+
 void BM_Rbn1TrainModel(benchmark::State& state) {
   // The whole model: sample checks, standardization, solve, the training-error pass.
   std::vector<mien::TrainingSample> samples;

@@ -145,7 +145,8 @@ void BM_GlWarpFrameReadback(benchmark::State& state) {
 }
 
 /// A full slider-to-screen update in the app: warp, then show it fitted in a
-/// 1280x800 view with points and mesh edges over it, glFinish.
+/// 1280x800 canvas with points and mesh edges over it, glFinish. range(1): 1 = the
+/// image shown with bilinear filtering, 0 = nearest.
 void BM_GlWarpAndShow(benchmark::State& state) {
   context().make_current();
   const int size = static_cast<int>(state.range(0));
@@ -169,7 +170,7 @@ void BM_GlWarpAndShow(benchmark::State& state) {
     warp.set_destination(s.expressions[frame++ % 2]);
     warp.render();
     canvas.begin();
-    warp.draw_result(view, true);
+    warp.draw_result(view, state.range(1) != 0);
     overlay.draw(overlay_scene, options, view);
     canvas.end();
     warp.finish();
@@ -189,6 +190,28 @@ void BM_GlUpload(benchmark::State& state) {
     warp.finish();
   }
   set_size_counters(state, size);
+}
+
+/// What the first `--backend gl` warp of a process pays before drawing: an OSMesa
+/// context and the warp programs compiled (llvmpipe JIT-compiles shaders at first draw,
+/// so one small warp is included).
+void BM_GlStartup(benchmark::State& state) {
+  Image tiny(8, 8, 3, 100);
+  std::vector<Vec2> from = {{0, 0}, {8, 0}, {8, 8}, {0, 8}, {4, 4}}, to = from;
+  to[4] = {4.5, 3.5};
+  const std::vector<Triangle> triangles = {{4, 0, 1}, {4, 1, 2}, {4, 2, 3}, {4, 3, 0}};
+  ProcessCpu cpu(state);
+  for (auto _ : state) {
+    gl::OsMesaContext fresh;
+    gl::WarpRenderer warp;
+    warp.set_source(tiny);
+    warp.set_mesh(from, triangles);
+    warp.set_destination(to);
+    warp.render();
+    Image out = warp.read_back();
+    benchmark::DoNotOptimize(out.pixels.data());
+  }
+  context().make_current();
 }
 
 /// The CPU warper (core warp.h): copy of the source + scanline warp. range(1) threads
@@ -212,6 +235,7 @@ void BM_CpuWarp(benchmark::State& state) {
 
 BENCHMARK(BM_GlWarpFrame)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GlWarpFrameReadback)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_GlWarpAndShow)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GlWarpAndShow)->Args({1024, 0})->Args({1024, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GlStartup)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GlUpload)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CpuWarp)->ArgsProduct({{512, 1024, 2048}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime();

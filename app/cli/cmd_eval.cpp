@@ -37,9 +37,33 @@ std::vector<SmilePair> load_pairs(const std::filesystem::path& dir, const std::s
   return smile_pairs(FaceSet::load(dir), source);
 }
 
+double subject_mean(const std::vector<double>& row) {
+  double s = 0.0;
+  for (double v : row) s += v;
+  return s / static_cast<double>(row.size());
+}
+
 void print_results(const std::vector<PredictorResult>& results) {
   for (const auto& r : results) std::printf("%s\n", format_summary_line(r.name, r.summary).c_str());
   std::printf("\n%s", format_results_table(results).c_str());
+  // Paired against the paper's pipeline, subject by subject (same test subjects, same
+  // order): how many does each predictor serve better?
+  const PredictorResult* paper = nullptr;
+  for (const auto& r : results)
+    if (r.name == "paper") paper = &r;
+  if (!paper) return;
+  std::printf("\nPaired with paper, per test subject (mean error over the 30 points):\n");
+  for (const auto& r : results) {
+    if (&r == paper || r.per_subject.size() != paper->per_subject.size()) continue;
+    int better = 0, worse = 0;
+    for (std::size_t i = 0; i < r.per_subject.size(); ++i) {
+      const double a = subject_mean(r.per_subject[i]), b = subject_mean(paper->per_subject[i]);
+      better += a < b - 1e-12;
+      worse += a > b + 1e-12;
+    }
+    std::printf("  %-22s better for %2d, worse for %2d, tied %2d\n", r.name.c_str(), better, worse,
+                static_cast<int>(r.per_subject.size()) - better - worse);
+  }
 }
 
 std::vector<PredictorSpec> pick_predictors(const std::vector<PredictorSpec>& all, const std::optional<std::string>& names) {
@@ -196,6 +220,7 @@ int cmd_eval(const Args& args) {
   } else {
     const std::string dir = p.value_or("data", kDefaultData);
     const int folds = p.int_value("folds", 10);
+    if (folds < 2) throw UsageError("--folds must be at least 2 (cross-validation needs a part to test)");
     const auto pairs = load_pairs(dir, source);
     std::printf("%d-fold cross-validation by subject: %zu subjects from %s, source %s\n", folds, pairs.size(),
                 dir.c_str(), source.c_str());

@@ -30,7 +30,7 @@ std::string format_number(const char* fmt, double v) {
 /// the chosen sigma in red, the paper's sigma (when in range) as a grey line, sigmas
 /// whose system is numerically singular as crosses on the top edge.
 Image sigma_plot(const SigmaSearch& search, const std::string& title, std::optional<double> paper) {
-  const int w = 720, h = 440, left = 80, right = 24, top = 44, bottom = 62;
+  const int w = 720, h = 450, left = 80, right = 44, top = 54, bottom = 62;
   Image img(w, h, 3, 255);
   const double x0 = std::log(search.table.front().sigma), x1 = std::log(search.table.back().sigma);
   double ymax = 0.0;
@@ -79,10 +79,10 @@ Image sigma_plot(const SigmaSearch& search, const std::string& title, std::optio
   }
   draw::disc(img, {px(search.best_sigma), py(search.best_loo_rms)}, 6.0, draw::kRed);
 
-  draw::text(img, {left, 12}, title, 2.0, draw::kBlack);
+  draw::text(img, {left, 6}, title, 2.0, draw::kBlack);
   const std::string xlabel = "sigma (log scale; x = numerically singular)";
   draw::text(img, {left + pw / 2 - draw::text_width(xlabel, 1.5) / 2, h - 26.0}, xlabel, 1.5, draw::kBlack);
-  draw::text(img, {8, top - 18.0}, "LOO RMS error (base)", 1.5, draw::kBlack);
+  draw::text(img, {8, top - 26.0}, "LOO RMS error (base)", 1.5, draw::kBlack);
   const std::string best = "best sigma " + format_number("%.4g", search.best_sigma);
   draw::text(img, {left + pw - draw::text_width(best, 1.5), top + 4}, best, 1.5, draw::kRed);
   return img;

@@ -10,8 +10,9 @@
 namespace mien::gl {
 namespace {
 
-/// Texture formats per channel count. One-channel images live in R8 textures whose
-/// green/blue read red, so they show as grey and the warp shader needs no special case.
+/// Texture formats per channel count. Grey (and grey + alpha) images live in R8 (RG8)
+/// textures whose green/blue read red, so they show as grey and the warp shader needs
+/// no special case.
 struct PixelFormat {
   GLint internal;
   GLenum format;
@@ -20,25 +21,34 @@ struct PixelFormat {
 PixelFormat source_format(int channels) {
   switch (channels) {
     case 1: return {GL_R8, GL_RED};
+    case 2: return {GL_RG8, GL_RG};
     case 3: return {GL_RGBA8, GL_RGB};  // stored as RGBA (alpha 1): llvmpipe samples 4-byte texels faster
     case 4: return {GL_RGBA8, GL_RGBA};
     default: break;
   }
-  assert(!"Image channels must be 1, 3 or 4");
+  assert(!"Image channels must be 1 to 4");
   return {GL_RGBA8, GL_RGBA};
 }
 
-/// The render target keeps alpha for 3/4-channel images (RGB sources read alpha 1).
+GLenum read_format(int channels) {
+  return channels == 1 ? GL_RED : channels == 2 ? GL_RG : channels == 3 ? GL_RGB : GL_RGBA;
+}
+
+/// The render target has the source's layout (RGB sources are drawn into RGBA, alpha 1).
 PixelFormat target_format(int channels) {
-  return channels == 1 ? PixelFormat{GL_R8, GL_RED} : PixelFormat{GL_RGBA8, GL_RGBA};
+  return channels <= 2 ? source_format(channels) : PixelFormat{GL_RGBA8, GL_RGBA};
 }
 
 /// Texture parameters outlive glTexImage2D, so the swizzle is set for every upload.
+/// Only the target is swizzled (grey shows as grey wherever it is displayed, e.g. by
+/// ImGui); the source stays raw because the warp copies its channels into the target.
 void set_swizzle(GLuint texture, int channels) {
   glBindTexture(GL_TEXTURE_2D, texture);
   const GLint grey[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+  const GLint grey_alpha[4] = {GL_RED, GL_RED, GL_RED, GL_GREEN};
   const GLint colour[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
-  glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, channels == 1 ? grey : colour);
+  glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA,
+                   channels == 1 ? grey : channels == 2 ? grey_alpha : colour);
 }
 
 void sampler_state(GLuint texture, GLint filter) {
@@ -91,7 +101,8 @@ struct WarpRenderer::Impl {
   std::size_t index_count = 0;          // of the moved triangles, drawn by render()
   bool have_destination = false;
 
-  void draw_texture(GLuint texture, bool rows_bottom_up, const ViewTransform& view,
+  /// grey_channels 1 or 2: the texture is raw grey (+ alpha) and is shown as such.
+  void draw_texture(GLuint texture, int grey_channels, const ViewTransform& view,
                     bool smooth) const;
 };
 
@@ -99,7 +110,7 @@ WarpRenderer::WarpRenderer() : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.warp = make_program("warp.vert", "warp.frag", {"u_image_to_ndc", "u_source", "u_source_size"});
   m.show = make_program("image.vert", "image.frag",
-                        {"u_image_to_ndc", "u_image_size", "u_rows_bottom_up", "u_image"});
+                        {"u_image_to_ndc", "u_image_size", "u_grey_channels", "u_image"});
 
   glGenTextures(1, &m.source_texture);
   glGenTextures(1, &m.target_texture);
@@ -151,6 +162,7 @@ WarpRenderer::~WarpRenderer() {
 
 void WarpRenderer::set_source(const Image& source) {
   assert(source.width > 0 && source.height > 0);
+  assert(source.channels >= 1 && source.channels <= 4);
   assert(source.pixels.size() == source.stride() * static_cast<std::size_t>(source.height));
   Impl& m = *impl_;
   GLint max_size = 0;
@@ -170,7 +182,7 @@ void WarpRenderer::set_source(const Image& source) {
                GL_UNSIGNED_BYTE, source.pixels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
   sampler_state(m.source_texture, GL_LINEAR);
-  set_swizzle(m.source_texture, source.channels);
+  set_swizzle(m.source_texture, 4);  // raw: the warp writes the channels as they are
   check_gl("uploading the source image as a texture");
 
   PixelFormat out = target_format(source.channels);
@@ -292,14 +304,13 @@ Image WarpRenderer::read_back() const {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // Row 0 of the target is image row 0, so GL's bottom-up rows are our top-down ones.
   Image image(m.width, m.height, m.channels);
-  GLenum format = m.channels == 1 ? GL_RED : m.channels == 3 ? GL_RGB : GL_RGBA;
-  glReadPixels(0, 0, m.width, m.height, format, GL_UNSIGNED_BYTE, image.pixels.data());
+  glReadPixels(0, 0, m.width, m.height, read_format(m.channels), GL_UNSIGNED_BYTE, image.pixels.data());
   glPixelStorei(GL_PACK_ALIGNMENT, old_alignment);
   check_gl("reading back the warped image");
   return image;
 }
 
-void WarpRenderer::Impl::draw_texture(GLuint texture, bool rows_bottom_up, const ViewTransform& view,
+void WarpRenderer::Impl::draw_texture(GLuint texture, int grey_channels, const ViewTransform& view,
                                       bool smooth) const {
   assert(width > 0 && "set_source first");
   glDisable(GL_SCISSOR_TEST);
@@ -311,7 +322,7 @@ void WarpRenderer::Impl::draw_texture(GLuint texture, bool rows_bottom_up, const
   glm::mat3 to_ndc = view.image_to_ndc();
   glUniformMatrix3fv(show->uniform("u_image_to_ndc"), 1, GL_FALSE, &to_ndc[0][0]);
   glUniform2f(show->uniform("u_image_size"), static_cast<float>(width), static_cast<float>(height));
-  glUniform1i(show->uniform("u_rows_bottom_up"), rows_bottom_up ? 1 : 0);
+  glUniform1i(show->uniform("u_grey_channels"), grey_channels);
   glUniform1i(show->uniform("u_image"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture);
@@ -325,11 +336,11 @@ void WarpRenderer::Impl::draw_texture(GLuint texture, bool rows_bottom_up, const
 }
 
 void WarpRenderer::draw_result(const ViewTransform& view, bool smooth) const {
-  impl_->draw_texture(impl_->target_texture, false, view, smooth);
+  impl_->draw_texture(impl_->target_texture, 0, view, smooth);  // swizzled already
 }
 
 void WarpRenderer::draw_source(const ViewTransform& view, bool smooth) const {
-  impl_->draw_texture(impl_->source_texture, false, view, smooth);
+  impl_->draw_texture(impl_->source_texture, impl_->channels <= 2 ? impl_->channels : 0, view, smooth);
 }
 
 unsigned WarpRenderer::result_texture() const { return impl_->target_texture; }

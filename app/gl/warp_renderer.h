@@ -47,7 +47,7 @@ class WarpRenderer {
   WarpRenderer(const WarpRenderer&) = delete;
   WarpRenderer& operator=(const WarpRenderer&) = delete;
 
-  /// Uploads the image (1, 3 or 4 channels, any size >= 1x1 up to GL_MAX_TEXTURE_SIZE)
+  /// Uploads the image (1 to 4 channels, any size >= 1x1 up to GL_MAX_TEXTURE_SIZE)
   /// and sizes the offscreen target to it. Throws GlUnavailable when the size exceeds
   /// what the context supports or a GL call fails. Invalidates the last render.
   void set_source(const Image& source);
@@ -82,8 +82,8 @@ class WarpRenderer {
   /// Same for the unwarped source (e.g. while annotating the neutral face).
   void draw_source(const ViewTransform& view, bool smooth = false) const;
 
-  /// The offscreen target's colour texture (a GLuint; RGBA8, or R8 sampled as grey for
-  /// 1-channel sources). Texture row 0 is the image's top row (like the source
+  /// The offscreen target's colour texture (a GLuint; RGBA8, or R8/RG8 sampled as grey
+  /// (+ alpha) for 1/2-channel sources). Texture row 0 is the image's top row (like the source
   /// texture), so with ImGui the default uvs are right:
   /// ImGui::Image((ImTextureID)(intptr_t)id, size).
   unsigned result_texture() const;

@@ -46,7 +46,7 @@ void draw_schematic_face(const App& app, int next, ImVec2 size) {
   ImVec2 outline[48];
   for (int k = 0; k < 48; ++k) {
     const float a = 2.0f * 3.14159265f * static_cast<float>(k) / 48.0f;
-    outline[k] = ImVec2(centre.x + inner * 0.72f * std::cos(a), centre.y + inner * 0.95f * std::sin(a));
+    outline[k] = ImVec2(centre.x + inner * 0.66f * std::cos(a), centre.y + inner * 0.06f + inner * 0.74f * std::sin(a));
   }
   draw->AddPolyline(outline, 48, IM_COL32(150, 150, 160, 200), ImDrawFlags_Closed, 1.5f);
   for (std::size_t i = 0; i < s.schematic.size(); ++i) {
@@ -111,11 +111,10 @@ void AnnotatePanel::draw_side(App& app) {
   app.layout.item("annotate.save");
   ImGui::SameLine();
   if (ImGui::Button("Import .pts/.tem")) app.commands.run("file.import-points");
-  ImGui::SameLine();
   ImGui::BeginDisabled(!s.face_complete());
   if (ImGui::Button("Export .pts")) app.commands.run("file.export-pts");
   ImGui::SameLine();
-  if (ImGui::Button(".tem")) app.commands.run("file.export-tem");
+  if (ImGui::Button("Export .tem")) app.commands.run("file.export-tem");
   ImGui::EndDisabled();
   if (ImGui::CollapsingHeader("How to")) {
     ImGui::TextWrapped(
@@ -205,7 +204,8 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
     s.annotate.selected = hover;
     s.annotate.replace = hover;
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+  if (std::any_of(app.key_events().begin(), app.key_events().end(),
+                  [](const App::KeyEvent& k) { return k.key == GLFW_KEY_ESCAPE; })) {
     s.annotate.replace = -1;
     s.annotate.selected = -1;
   }
@@ -213,12 +213,15 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   // Arrow keys nudge the selected point (each press one undo step).
   const int sel = s.annotate.selected;
   if (sel >= 0 && sel < static_cast<int>(points.size()) && !io.WantTextInput) {
-    const double step = io.KeyShift ? 10.0 : (io.KeyCtrl ? 0.1 : 1.0);
+    const double step = 1.0;  // image pixels; Shift 10, Ctrl 0.1 (below)
     Vec2 delta(0, 0);
-    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) delta.x -= step;
-    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) delta.x += step;
-    if (ImGui::IsKeyPressed(GLFW_KEY_UP)) delta.y -= step;
-    if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) delta.y += step;
+    for (const App::KeyEvent& k : app.key_events()) {
+      const double d = (k.mods & GLFW_MOD_SHIFT) ? 10.0 : ((k.mods & GLFW_MOD_CONTROL) ? 0.1 : step);
+      if (k.key == GLFW_KEY_LEFT) delta.x -= d;
+      if (k.key == GLFW_KEY_RIGHT) delta.x += d;
+      if (k.key == GLFW_KEY_UP) delta.y -= d;
+      if (k.key == GLFW_KEY_DOWN) delta.y += d;
+    }
     if (delta != Vec2(0, 0)) {
       app.record("nudge point " + std::to_string(sel));
       points[static_cast<std::size_t>(sel)] += delta;

@@ -154,7 +154,9 @@ void App::points_changed() {
 }
 
 void App::undo_guard(const std::string& label) {
-  if (ImGui::IsItemActivated()) guard_before_ = s.edit;
+  // The widget may already have changed the value in the frame it was activated in,
+  // so the state before the edit is the one from the start of this frame.
+  if (ImGui::IsItemActivated()) guard_before_ = frame_start_edit_;
   if (ImGui::IsItemDeactivatedAfterEdit() && guard_before_) {
     s.undo.push(std::move(*guard_before_), label);
     guard_before_.reset();
@@ -398,6 +400,44 @@ void App::open_training_photo(int subject_index, int entry) {
   }
 }
 
+void App::add_training_subject(const fs::path& photo) {
+  try {
+    LoadedFace face = load_face_from_photo(photo, *s.schema);  // validates the photo
+    Subject subject;
+    subject.id = photo.stem().string();
+    subject.neutral_path = face.doc.annotation_path;
+    subject.neutral.points = face.points;
+    subject.neutral.image = photo.filename();
+    record("add subject " + subject.id);
+    if (!s.training_doc.loaded) {
+      s.training_doc = TrainingDocument{};
+      s.training_doc.loaded = true;
+      s.training_doc.saved_revision = -1;
+    }
+    s.edit.training.subjects.push_back(std::move(subject));
+    training_changed();
+  } catch (const std::exception& e) {
+    s.messages.error(e.what());
+  }
+}
+
+void App::add_expressive_photo(int subject, const fs::path& photo) {
+  try {
+    if (subject < 0 || subject >= static_cast<int>(s.edit.training.subjects.size()))
+      throw Error("add an expressive photo: there is no subject " + std::to_string(subject));
+    LoadedFace face = load_face_from_photo(photo, *s.schema);
+    ExpressiveEntry entry;
+    entry.annotation_path = face.doc.annotation_path;
+    entry.annotation.points = face.points;
+    entry.annotation.image = photo.filename();
+    record("add expressive photo " + photo.filename().string());
+    s.edit.training.subjects[static_cast<std::size_t>(subject)].expressive.push_back(std::move(entry));
+    training_changed();
+  } catch (const std::exception& e) {
+    s.messages.error(e.what());
+  }
+}
+
 void App::on_drop(const std::vector<std::string>& paths) {
   for (const auto& p : paths) open_path(p);
 }
@@ -460,6 +500,10 @@ void App::register_commands() {
   add("file.export-pts", "Export .pts...", "", export_points(".pts"), [this] { return s.face_complete(); });
   add("file.export-tem", "Export .tem...", "", export_points(".tem"), [this] { return s.face_complete(); });
   add("file.quit", "Quit", "Ctrl+Q", [this](const std::string&) { on_close_requested(); });
+  add("file.quit-discard", "Quit without saving", "", [this](const std::string&) {
+    remove_autosave();
+    exit_now_ = true;
+  });
   add("file.clear-recent", "Clear recent files", "", [this](const std::string&) { s.recent.clear(); });
 
   add("edit.undo", "Undo", "Ctrl+Z", [this](const std::string&) {
@@ -566,6 +610,17 @@ void App::register_commands() {
   add("train.open-default", "Open bundled training set", "", [this](const std::string&) {
     open_path(asset_path("training/default.json"));
   });
+  add("train.add-subject", "Add subject (neutral photo)...", "", [this](const std::string& arg) {
+    if (!arg.empty()) return add_training_subject(arg);
+    dialog.open("Add subject: neutral photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, dialog_dir(),
+                [this](const fs::path& p) { add_training_subject(p); });
+  });
+  add("train.add-expressive", "Add expressive photo to the last subject...", "", [this](const std::string& arg) {
+    const int last = static_cast<int>(s.edit.training.subjects.size()) - 1;
+    if (!arg.empty()) return add_expressive_photo(last, arg);
+    dialog.open("Add expressive photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, dialog_dir(),
+                [this, last](const fs::path& p) { add_expressive_photo(last, p); });
+  }, [this] { return !s.edit.training.subjects.empty(); });
   add("train.save-as", "Save training set as...", "", [this](const std::string& arg) {
     if (!arg.empty()) return save_training_as(arg);
     dialog.open("Save training set", FileDialog::Mode::save, {".json"}, dialog_dir(),
@@ -615,14 +670,25 @@ void App::register_commands() {
 }
 
 void App::handle_key_bindings() {
+  keys_.swap(key_queue_);
+  key_queue_.clear();
   const ImGuiIO& io = ImGui::GetIO();
   if (dialog.is_open() || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-  for (const KeyBinding& b : commands.bindings()) {
-    if (!ImGui::IsKeyPressed(b.key, false)) continue;
-    if (b.ctrl != io.KeyCtrl || b.shift != io.KeyShift) continue;
-    if (!b.ctrl && io.WantTextInput) continue;
-    commands.run(b.command);
+  std::vector<KeyEvent> rest;
+  for (const KeyEvent& k : keys_) {
+    const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+    const bool shift = (k.mods & GLFW_MOD_SHIFT) != 0;
+    bool used = false;
+    for (const KeyBinding& b : commands.bindings()) {
+      if (b.key != k.key || b.ctrl != ctrl || b.shift != shift) continue;
+      if (!b.ctrl && io.WantTextInput) continue;
+      commands.run(b.command);
+      used = true;
+      break;
+    }
+    if (!used) rest.push_back(k);
   }
+  keys_.swap(rest);
 }
 
 // ---------------------------------------------------------------- frame
@@ -702,6 +768,7 @@ void App::frame() {
   now = glfwGetTime();
   run_pending_script();
   handle_key_bindings();
+  frame_start_edit_ = s.edit;
   if (s.mix.playing) {
     s.mix.play_t = std::min(1.0, (now - s.mix.play_started) / std::max(0.1, s.mix.play_seconds));
     if (s.mix.play_t >= 1.0) s.mix.playing = false;

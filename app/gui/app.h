@@ -38,6 +38,14 @@ class App {
   void on_close_requested();
   bool should_exit() const { return exit_now_; }
   void on_drop(const std::vector<std::string>& paths);
+  /// A key press or repeat from GLFW (queued: a tap shorter than a frame still counts).
+  struct KeyEvent {
+    int key = 0;
+    int mods = 0;
+  };
+  void on_key(int key, int mods) { key_queue_.push_back({key, mods}); }
+  /// This frame's key presses (bindings consume theirs; panels may read the rest).
+  const std::vector<KeyEvent>& key_events() const { return keys_; }
   /// Recomputes the window title (with the unsaved marker).
   std::string title() const;
 
@@ -61,6 +69,10 @@ class App {
   void export_frame(const std::filesystem::path& path);
   void export_animation(const std::filesystem::path& folder);
   void open_training_photo(int subject, int entry);
+  /// Adds a subject whose neutral is `photo` (with its annotation when one exists).
+  void add_training_subject(const std::filesystem::path& photo);
+  /// Adds an expressive photo (unlabelled) to subject `subject`.
+  void add_expressive_photo(int subject, const std::filesystem::path& photo);
   std::filesystem::path dialog_dir() const;
 
   AppState s;
@@ -92,7 +104,10 @@ class App {
   void new_model(TrainResult result);
 
   GLFWwindow* window_;
+  std::vector<KeyEvent> key_queue_;
+  std::vector<KeyEvent> keys_;
   std::optional<Editable> guard_before_;
+  Editable frame_start_edit_;
   std::deque<std::pair<std::string, std::string>> script_;
   int script_wait_frames_ = 0;
   int frame_index_ = 0;

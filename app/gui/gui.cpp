@@ -26,6 +26,12 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  // Installed before ImGui's backend, which chains to it.
+  if (action == GLFW_RELEASE) return;
+  if (auto* app = static_cast<App*>(glfwGetWindowUserPointer(window))) app->on_key(key, mods);
+}
+
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "mien: GLFW error %d: %s\n", code, text); }
 
 void on_close(GLFWwindow* window) {
@@ -66,14 +72,17 @@ int run_app(const std::vector<std::string>& args) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   int code = 0;
+  bool imgui_glfw = false, imgui_gl = false;
   try {
     gl::load_gl_functions(glfwGetProcAddress);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // layout is fixed by the app, not remembered
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 330");
+    glfwSetKeyCallback(window, on_key);
+    imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(window, true);
+    imgui_gl = ImGui_ImplOpenGL3_Init("#version 330");
+    if (!imgui_glfw || !imgui_gl) throw Error("cannot initialise Dear ImGui's GLFW/OpenGL 3 backends");
     {
       App app(std::move(options), window);
       glfwSetWindowUserPointer(window, &app);
@@ -119,11 +128,9 @@ int run_app(const std::vector<std::string>& args) {
     std::fprintf(stderr, "mien: %s\n", e.what());
     code = 1;
   }
-  if (ImGui::GetCurrentContext()) {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-  }
+  if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
+  if (imgui_glfw) ImGui_ImplGlfw_Shutdown();
+  if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   glfwDestroyWindow(window);
   glfwTerminate();
   return code;

@@ -114,22 +114,21 @@ void TeachPanel::draw_main(App& app, ImVec2 size) {
       draw->AddLine(image.view.to_screen(left), image.view.to_screen(right), yellow, 3.0f);
       draw->AddCircleFilled(image.view.to_screen(left), 5, yellow);
       draw->AddCircleFilled(image.view.to_screen(right), 5, yellow);
-      draw->AddLine(at(Vec2(0, 1)), at(Vec2(0, 0)), IM_COL32(255, 255, 255, 140), 1.5f);  // midpoint down to origin
       arrow(draw, at(Vec2(0, 0)), at(Vec2(1, 0)), red, 2.5f);
-      arrow(draw, at(Vec2(0, 0)), at(Vec2(0, 1.6)), green, 2.5f);
+      arrow(draw, at(Vec2(0, 0)), at(Vec2(0, 1)), green, 2.5f);  // one base up: the eye-line midpoint
       draw->AddCircleFilled(at(Vec2(0, 0)), 6, IM_COL32(255, 255, 255, 255));
       char text[96];
+      const ImVec2 l = image.view.to_screen(left);
       std::snprintf(text, sizeof text, "base = %.1f px", frame.base);
-      const ImVec2 mid = at(Vec2(0, 1));
-      label(draw, ImVec2(mid.x - 40, mid.y - 34), yellow, text);
+      label(draw, ImVec2(l.x - ImGui::CalcTextSize(text).x - 16, l.y - 22), yellow, text);
       std::snprintf(text, sizeof text, "theta = %.1f deg", frame.theta * 180.0 / kPi);
-      label(draw, ImVec2(mid.x - 40, mid.y - 52), yellow, text);
+      label(draw, ImVec2(l.x - ImGui::CalcTextSize(text).x - 16, l.y - 2), yellow, text);
       const ImVec2 o = at(Vec2(0, 0));
-      label(draw, ImVec2(o.x + 8, o.y + 6), IM_COL32(255, 255, 255, 255), "origin (0,0)");
+      label(draw, ImVec2(o.x - 40, o.y + 10), IM_COL32(255, 255, 255, 255), "origin (0,0)");
       const ImVec2 xe = at(Vec2(1, 0));
-      label(draw, ImVec2(xe.x + 6, xe.y - 8), red, "x (1 base)");
-      const ImVec2 ye = at(Vec2(0, 1.6));
-      label(draw, ImVec2(ye.x + 6, ye.y - 8), green, "y (up the face)");
+      label(draw, ImVec2(xe.x + 8, xe.y - 8), red, "x: 1 base");
+      const ImVec2 ym = at(Vec2(0.08, 0.55));
+      label(draw, ImVec2(ym.x + 4, ym.y - 8), green, "y: 1 base, up the face");
     } catch (const std::exception& e) {
       label(draw, ImVec2(vmin.x + 10, vmin.y + 10), IM_COL32(255, 150, 120, 255), e.what());
     }
@@ -145,13 +144,17 @@ void TeachPanel::draw_main(App& app, ImVec2 size) {
     ImGui::Text("Basis contributions at %s (%s, %zu centres)", format_emotion(emotion).c_str(),
                 s.model.model->kind().c_str(), bars.size());
     if (bars.empty()) ImGui::TextDisabled("this model kind reports no per-sample contributions");
-    const float label_w = 190.0f;
+    float label_w = 60.0f;
+    for (const auto& bar : bars) label_w = std::max(label_w, ImGui::CalcTextSize(bar.first.c_str()).x + 10.0f);
+    label_w = std::min(label_w, ImGui::GetContentRegionAvail().x * 0.5f);
     const float bar_h = std::max(8.0f, std::min(18.0f, (chart_h - 50.0f) / std::max<float>(1.0f, static_cast<float>(bars.size()))));
     ImDrawList* cd = ImGui::GetWindowDrawList();
     for (const auto& [name, value] : bars) {
       const ImVec2 p = ImGui::GetCursorScreenPos();
       const float full = ImGui::GetContentRegionAvail().x - label_w - 60.0f;
+      cd->PushClipRect(p, ImVec2(p.x + label_w - 6, p.y + bar_h), true);
       cd->AddText(p, IM_COL32(220, 220, 220, 255), name.c_str());
+      cd->PopClipRect();
       const float w = static_cast<float>(std::clamp(value, 0.0, 1.0)) * full;
       cd->AddRectFilled(ImVec2(p.x + label_w, p.y + 1), ImVec2(p.x + label_w + full, p.y + bar_h - 1), IM_COL32(55, 55, 65, 255));
       cd->AddRectFilled(ImVec2(p.x + label_w, p.y + 1), ImVec2(p.x + label_w + w, p.y + bar_h - 1), IM_COL32(90, 170, 255, 255));

@@ -8,7 +8,6 @@
 #include <imgui.h>
 
 #include "gui/app.h"
-#include "gui/documents.h"
 #include "mien/error.h"
 #include "mien/rbf.h"
 
@@ -62,10 +61,16 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
                                     : kind_arg;
     options.auto_sigma = automatic_sigma;
     if (!automatic_sigma) options.sigma = static_cast<double>(sigma);
+    if (!kind_arg.empty()) {  // scripted: that kind with the paper's sigma (the UI's kind is left alone)
+      options.sigma = paper_sigma(kind_arg);
+      options.auto_sigma = false;
+    }
     const auto samples = s.edit.training.training_samples(*s.schema);
     TrainResult result = train_model(samples, options, s.training_doc.path.string());
     app.new_model(std::move(result));
     sigma = static_cast<float>(s.model.report->sigma);
+    const auto it = std::find(kinds.begin(), kinds.end(), options.kind);
+    if (it != kinds.end()) kind_index = static_cast<int>(it - kinds.begin());
     s.messages.info("trained " + options.kind + " on " + std::to_string(s.model.samples) + " samples");
   } catch (const std::exception& e) {
     // DataError (duplicates, singular system, no samples) and anything else: shown, not thrown.
@@ -227,20 +232,7 @@ void TrainPanel::draw_main(App& app, ImVec2 size) {
       if (ImGui::Button("Add expressive photo...")) {
         const int index = static_cast<int>(si);
         app.dialog.open("Add expressive photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, app.dialog_dir(),
-                        [&app, index](const fs::path& photo) {
-                          try {
-                            LoadedFace face = load_face_from_photo(photo, *app.s.schema);  // validates the photo
-                            ExpressiveEntry entry;
-                            entry.annotation_path = face.doc.annotation_path;
-                            entry.annotation.points = face.points;
-                            entry.annotation.image = photo.filename();
-                            app.record("add expressive photo");
-                            app.s.edit.training.subjects[static_cast<std::size_t>(index)].expressive.push_back(entry);
-                            app.training_changed();
-                          } catch (const std::exception& e) {
-                            app.s.messages.error(e.what());
-                          }
-                        });
+                        [&app, index](const fs::path& photo) { app.add_expressive_photo(index, photo); });
       }
     }
     ImGui::PopID();
@@ -250,24 +242,9 @@ void TrainPanel::draw_main(App& app, ImVec2 size) {
     set.subjects.erase(set.subjects.begin() + remove_subject);
     app.training_changed();
   }
-  if (ImGui::Button("Add subject (neutral photo)...")) {
-    app.dialog.open("Add subject: neutral photo", FileDialog::Mode::open, {".png", ".jpg", ".jpeg"}, app.dialog_dir(),
-                    [&app](const fs::path& photo) {
-                      try {
-                        LoadedFace face = load_face_from_photo(photo, *app.s.schema);
-                        Subject subject;
-                        subject.id = photo.stem().string();
-                        subject.neutral_path = face.doc.annotation_path;
-                        subject.neutral.points = face.points;
-                        subject.neutral.image = photo.filename();
-                        app.record("add subject");
-                        app.s.edit.training.subjects.push_back(subject);
-                        app.training_changed();
-                      } catch (const std::exception& e) {
-                        app.s.messages.error(e.what());
-                      }
-                    });
-  }
+  if (ImGui::Button("Add subject (neutral photo)...")) app.commands.run("train.add-subject");
+  if (set.subjects.empty())
+    ImGui::TextDisabled("No photo subjects yet: this set trains from its derived samples only.");
   if (ImGui::CollapsingHeader(("Derived samples (" + std::to_string(set.samples.size()) + ")").c_str())) {
     if (ImGui::BeginTable("samples", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
       ImGui::TableSetupColumn("emotion");

@@ -122,6 +122,41 @@ std::string write_pts(const Shape& points) {
 
 // ---- .tem -------------------------------------------------------------------------
 
+/// The line definitions after the points: a count L, then per line three lines
+/// ("closed" flag, point count n, n point indices). .tem has no end marker for its
+/// points, so a cut file is recognised here: a missing or incomplete trailer is an
+/// error. Anything after the L definitions is kept without being checked.
+void check_tem_lines(const fs::path& path, std::size_t points_end_line, const std::string& trailer,
+                     std::size_t point_count) {
+  const auto lines = detail::split_lines(trailer);
+  std::size_t i = 0;
+  auto next = [&](const char* what) -> std::string_view {
+    if (i >= lines.size())
+      throw FileError(path.string(), std::string("line definitions end early: expected ") + what + " at line " +
+                                         std::to_string(points_end_line + i + 1) + " (truncated file?)");
+    return detail::trim(lines[i++]);
+  };
+  auto number = [&](std::string_view token, const char* what) {
+    long v = -1;
+    if (!detail::parse_int(token, v) || v < 0)
+      fail_line(path, points_end_line + i, std::string("expected ") + what + ", got " + quoted(token));
+    return v;
+  };
+  const long count = number(next("the number of line definitions"), "the number of line definitions");
+  for (long l = 0; l < count; ++l) {
+    number(next("a line's closed flag"), "a line's closed flag (0 or 1)");
+    const long n = number(next("a line's point count"), "a line's point count");
+    const auto indices = detail::split_ws(next("a line's point indices"));
+    if (indices.size() != static_cast<std::size_t>(n))
+      fail_line(path, points_end_line + i,
+                "expected " + std::to_string(n) + " point indices, got " + std::to_string(indices.size()));
+    for (std::string_view index : indices)
+      if (number(index, "a point index") >= static_cast<long>(point_count))
+        fail_line(path, points_end_line + i,
+                  "point index " + std::string(index) + " is not below the point count " + std::to_string(point_count));
+  }
+}
+
 PointSet read_tem(const fs::path& path, const std::string& text) {
   // Line-oriented: the first line is the count, then one "x<TAB>y" per point, then
   // the line definitions, which are kept as they are (including their line breaks).
@@ -149,6 +184,7 @@ PointSet read_tem(const fs::path& path, const std::string& text) {
     set.points.push_back(parse_xy_line(path, line_number, line));
   }
   set.tem_lines = text.substr(pos);
+  check_tem_lines(path, line_number, set.tem_lines, set.points.size());
   set.layout = layout_of_count(set.points.size());
   return set;
 }

@@ -224,7 +224,8 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
 
   nlohmann::json training;
   training["source"] = provenance;
-  training["samples"] = samples.size();
+  training["samples"] = used.size();             // trained on (the neutral not counted)
+  training["source_samples"] = samples.size();   // offered by the training set
   training["centres"] = m + 1;
   training["origins"] = origins;
   training["trained"] = iso_date_now();

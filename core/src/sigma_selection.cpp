@@ -86,7 +86,9 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
       const double rcond = a.partialPivLu().rcond();
       score.condition_estimate = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
     }
-    if (score.usable && score.loo_rms < search.best_loo_rms) {
+    // Ties (within rounding) go to the smaller, better-conditioned sigma. They happen:
+    // on RBN2's layout the LOO error does not depend on sigma at all.
+    if (score.usable && score.loo_rms < search.best_loo_rms * (1.0 - 1e-9)) {
       search.best_loo_rms = score.loo_rms;
       search.best_sigma = score.sigma;
     }

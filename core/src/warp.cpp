@@ -7,11 +7,14 @@
 //    just advances by a constant step: 32.32 fixed point, one add per pixel and per
 //    axis (drift over 16384 pixels < 1e-5 pixel);
 //  - the position is rounded to 1/4096 texel and turned into four 14-bit weights that
-//    sum to exactly 2^14, blended in 32-bit integers (SSE2: all channels of a pixel in
-//    two pmaddwd); at a texel centre the weights are (2^14, 0, 0, 0), so the texel
-//    comes back bit-exact;
-//  - clamping to the edge is only done for triangles whose source footprint reaches
-//    the outermost half texel (a template flag, not a per-pixel branch), and the channel
+//    sum to exactly 2^14, blended in 32-bit integers; at a texel centre the weights are
+//    (2^14, 0, 0, 0), so the texel comes back bit-exact;
+//  - RGB and RGBA spans of 8 pixels or more go eight pixels at a time through AVX2
+//    (picked at run time, the build stays plain x86-64); shorter ones one pixel at a
+//    time with SSE2 (all channels in two pmaddwd); grey and grey+alpha are scalar. All
+//    paths do the same integer arithmetic, so they agree bit for bit;
+//  - clamping to the edge is only done for the parts of spans whose samples reach the
+//    outermost half texel (a template flag, not a per-pixel branch), and the channel
 //    count is a template parameter;
 //  - a triangle whose vertices do not move is copied span by span.
 
@@ -130,14 +133,14 @@ struct TexelQuad {
 };
 
 #if defined(MIEN_WARP_AVX2)
-/// Eight consecutive pixels of an unclamped span with AVX2 (chosen at run time; the
+/// Eight consecutive pixels of a span with AVX2 (chosen at run time; the
 /// build itself targets plain x86-64): positions and weights for eight lanes at once,
 /// texels by gather, and the same integer arithmetic as the one-pixel loop, so the
 /// result is bit-identical to it. The 64-bit positions of pixels {0,1,4,5} are in
 /// u_a/v_a and of {2,3,6,7} in u_b/v_b, so one shuffle_ps of the pair yields their
 /// 32-bit halves in pixel order. Returns the pixels as RGBx words: 0-3 in the low
 /// half, 4-7 in the high half.
-template <int C>
+template <int C, bool Clamp>
 __attribute__((target("avx2"), always_inline)) inline __m256i blend_eight(const TexelGrid& g, __m256i u_a,
                                                                            __m256i u_b, __m256i v_a, __m256i v_b) {
   const __m256i fraction_mask = _mm256_set1_epi32(static_cast<int>(kWeightOne - 1));
@@ -162,19 +165,49 @@ __attribute__((target("avx2"), always_inline)) inline __m256i blend_eight(const 
   const __m256i w_top = _mm256_or_si256(w00, _mm256_slli_epi32(w01, 16));
   const __m256i w_bottom = _mm256_or_si256(w10, _mm256_slli_epi32(w11, 16));
 
-  const __m256i offset = _mm256_add_epi32(
-      _mm256_mullo_epi32(iy, _mm256_set1_epi32(static_cast<int>(g.stride))),
-      C == 3 ? _mm256_add_epi32(ix, _mm256_add_epi32(ix, ix)) : _mm256_slli_epi32(ix, 2));
-  // For RGB the right-hand texels are read one byte early (so their 4-byte word ends
-  // inside the image) and shifted down.
-  constexpr int right = C == 3 ? C - 1 : C;
-  const __m256i t00 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base), offset, 1);
-  const __m256i t10 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride), offset, 1);
-  __m256i t01 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + right), offset, 1);
-  __m256i t11 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride + right), offset, 1);
-  if constexpr (C == 3) {
-    t01 = _mm256_srli_epi32(t01, 8);
-    t11 = _mm256_srli_epi32(t11, 8);
+  const __m256i stride = _mm256_set1_epi32(static_cast<int>(g.stride));
+  __m256i t00, t01, t10, t11;
+  if constexpr (!Clamp) {
+    const __m256i offset = _mm256_add_epi32(
+        _mm256_mullo_epi32(iy, stride), C == 3 ? _mm256_add_epi32(ix, _mm256_add_epi32(ix, ix)) : _mm256_slli_epi32(ix, 2));
+    // For RGB the right-hand texels are read one byte early (so their 4-byte word ends
+    // inside the image) and shifted down.
+    constexpr int right = C == 3 ? C - 1 : C;
+    t00 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base), offset, 1);
+    t10 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride), offset, 1);
+    t01 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + right), offset, 1);
+    t11 = _mm256_i32gather_epi32(reinterpret_cast<const int*>(g.base + g.stride + right), offset, 1);
+    if constexpr (C == 3) {
+      t01 = _mm256_srli_epi32(t01, 8);
+      t11 = _mm256_srli_epi32(t11, 8);
+    }
+  } else {
+    // Clamp-to-edge: each of the four texels has its own clamped column and row. An
+    // RGB texel in column x > 0 is read as the 4-byte word ending with it (then shifted
+    // down), in column 0 as the word starting with it (needs a width of 2 or more).
+    const __m256i zero32 = _mm256_setzero_si256(), one = _mm256_set1_epi32(1);
+    const __m256i max_x = _mm256_set1_epi32(g.max_x), max_y = _mm256_set1_epi32(g.max_y);
+    const __m256i x0 = _mm256_min_epi32(_mm256_max_epi32(ix, zero32), max_x);
+    const __m256i x1 = _mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(ix, one), zero32), max_x);
+    const __m256i row0 = _mm256_mullo_epi32(_mm256_min_epi32(_mm256_max_epi32(iy, zero32), max_y), stride);
+    const __m256i row1 =
+        _mm256_mullo_epi32(_mm256_min_epi32(_mm256_max_epi32(_mm256_add_epi32(iy, one), zero32), max_y), stride);
+    __m256i col0, col1, shift0 = zero32, shift1 = zero32;
+    if constexpr (C == 3) {
+      const __m256i early0 = _mm256_min_epi32(x0, one), early1 = _mm256_min_epi32(x1, one);
+      col0 = _mm256_sub_epi32(_mm256_add_epi32(x0, _mm256_add_epi32(x0, x0)), early0);
+      col1 = _mm256_sub_epi32(_mm256_add_epi32(x1, _mm256_add_epi32(x1, x1)), early1);
+      shift0 = _mm256_slli_epi32(early0, 3);
+      shift1 = _mm256_slli_epi32(early1, 3);
+    } else {
+      col0 = _mm256_slli_epi32(x0, 2);
+      col1 = _mm256_slli_epi32(x1, 2);
+    }
+    const auto* base = reinterpret_cast<const int*>(g.base);
+    t00 = _mm256_srlv_epi32(_mm256_i32gather_epi32(base, _mm256_add_epi32(row0, col0), 1), shift0);
+    t01 = _mm256_srlv_epi32(_mm256_i32gather_epi32(base, _mm256_add_epi32(row0, col1), 1), shift1);
+    t10 = _mm256_srlv_epi32(_mm256_i32gather_epi32(base, _mm256_add_epi32(row1, col0), 1), shift0);
+    t11 = _mm256_srlv_epi32(_mm256_i32gather_epi32(base, _mm256_add_epi32(row1, col1), 1), shift1);
   }
   // (p00, p01) and (p10, p11) byte pairs per channel, widened to 16 bits: one
   // register per pixel pair (k, k+4), as the one-pixel loop has per pixel.
@@ -194,16 +227,33 @@ __attribute__((target("avx2"), always_inline)) inline __m256i blend_eight(const 
   return _mm256_packus_epi16(_mm256_packs_epi32(s0, s1), _mm256_packs_epi32(s2, s3));
 }
 
-/// An unclamped span of at least 8 pixels, eight at a time. RGB stores 16 bytes per
-/// half (12 pixel bytes + 4 spilled into the next pixels, which are written next);
-/// the last group is placed to end exactly at the span's end (overlapping the one
-/// before it, which rewrites the same values) and stores exactly.
+/// Stores eight blended pixels (blend_eight's layout) as C-byte pixels, exactly: for
+/// RGB the first 16-byte store spills 4 bytes into pixels 4-5, which the exact
+/// 8 + 4-byte stores of the high half then overwrite; nothing beyond the 8 pixels is
+/// touched.
 template <int C>
+__attribute__((target("avx2"), always_inline)) inline void store_eight(std::uint8_t* out, __m256i packed) {
+  if constexpr (C == 4) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), packed);
+  } else {
+    const __m256i compact = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5,
+                                             6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    packed = _mm256_shuffle_epi8(packed, compact);
+    const __m128i high = _mm256_extracti128_si256(packed, 1);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + 12), high);
+    const auto tail = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(high, 8)));
+    std::memcpy(out + 20, &tail, 4);
+  }
+}
+
+/// A span of at least 8 pixels, eight at a time; the last group is placed
+/// to end exactly at the span's end (overlapping the one before it, whose pixels it
+/// rewrites with the same values).
+template <int C, bool Clamp>
 __attribute__((target("avx2"))) void warp_span_avx2(const TexelGrid g, std::uint8_t* out, int count, std::int64_t u,
                                                     std::int64_t v, std::int64_t du, std::int64_t dv) {
   static_assert(C == 3 || C == 4);
-  const __m256i compact = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5, 6,
-                                           8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
   // (A lambda would not inherit the avx2 target, hence the macro.)
 #define MIEN_POSITIONS(p, d, a, b)                                  \
   a = _mm256_set_epi64x(p + 5 * d, p + 4 * d, p + d, p);            \
@@ -213,40 +263,20 @@ __attribute__((target("avx2"))) void warp_span_avx2(const TexelGrid g, std::uint
   MIEN_POSITIONS(v, dv, v_a, v_b);
   const __m256i u_step = _mm256_set1_epi64x(8 * du), v_step = _mm256_set1_epi64x(8 * dv);
   int n = 0;
-  // Groups followed by at least 2 more pixels (RGB's spill), stored in full.
-  for (; n + 8 + (C == 3 ? 2 : 0) <= count; n += 8, out += 8 * C) {
-    __m256i packed = blend_eight<C>(g, u_a, u_b, v_a, v_b);
+  for (; n + 8 <= count; n += 8, out += 8 * C) {
+    store_eight<C>(out, blend_eight<C, Clamp>(g, u_a, u_b, v_a, v_b));
     u_a = _mm256_add_epi64(u_a, u_step);
     u_b = _mm256_add_epi64(u_b, u_step);
     v_a = _mm256_add_epi64(v_a, v_step);
     v_b = _mm256_add_epi64(v_b, v_step);
-    if constexpr (C == 4) {
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), packed);
-    } else {
-      packed = _mm256_shuffle_epi8(packed, compact);
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 12), _mm256_extracti128_si256(packed, 1));
-    }
   }
   if (n == count) return;
-  // The last eight pixels.
   const int last = count - 8;
-  out += (last - n) * C;
   const std::int64_t u_last = u + last * du, v_last = v + last * dv;
   MIEN_POSITIONS(u_last, du, u_a, u_b);
   MIEN_POSITIONS(v_last, dv, v_a, v_b);
 #undef MIEN_POSITIONS
-  __m256i packed = blend_eight<C>(g, u_a, u_b, v_a, v_b);
-  if constexpr (C == 4) {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), packed);
-  } else {
-    packed = _mm256_shuffle_epi8(packed, compact);
-    const __m128i high = _mm256_extracti128_si256(packed, 1);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));  // spill rewritten below
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + 12), high);
-    const auto tail = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(high, 8)));
-    std::memcpy(out + 20, &tail, 4);
-  }
+  store_eight<C>(out - (n - last) * C, blend_eight<C, Clamp>(g, u_a, u_b, v_a, v_b));
 }
 
 bool cpu_has_avx2() {
@@ -262,9 +292,9 @@ template <int C, bool Clamp>
 void warp_span(const TexelGrid grid, std::uint8_t* out, int count, std::int64_t u, std::int64_t v,
                const std::int64_t du, const std::int64_t dv) {
 #if defined(MIEN_WARP_AVX2)
-  if constexpr (!Clamp && (C == 3 || C == 4)) {
-    if (count >= 8 && cpu_has_avx2()) {
-      warp_span_avx2<C>(grid, out, count, u, v, du, dv);
+  if constexpr (C == 3 || C == 4) {
+    if (count >= 8 && (!Clamp || grid.max_x >= 1) && cpu_has_avx2()) {
+      warp_span_avx2<C, Clamp>(grid, out, count, u, v, du, dv);
       return;
     }
   }

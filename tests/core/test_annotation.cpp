@@ -204,6 +204,19 @@ TEST_CASE("annotation: bad files are FileErrors naming the file and the problem"
   write_text(dir / "count.tem", "many\n1\t2\n");
   CHECK_THROWS_WITH_AS(mien::read_point_file(dir / "count.tem"), doctest::Contains("line 1: expected the point count"),
                        mien::FileError);
+  write_text(dir / "notrailer.tem", "2\n1\t2\n3\t4\n");
+  CHECK_THROWS_WITH_AS(mien::read_point_file(dir / "notrailer.tem"),
+                       doctest::Contains("notrailer.tem: line definitions end early: expected the number of line "
+                                         "definitions at line 4"),
+                       mien::FileError);
+  write_text(dir / "cutline.tem", "2\n1\t2\n3\t4\n1\n0\n3\n0 1\n");
+  CHECK_THROWS_WITH_AS(mien::read_point_file(dir / "cutline.tem"),
+                       doctest::Contains("cutline.tem: line 7: expected 3 point indices, got 2"), mien::FileError);
+  write_text(dir / "index.tem", "2\n1\t2\n3\t4\n1\n0\n2\n0 2\n");
+  CHECK_THROWS_WITH_AS(mien::read_point_file(dir / "index.tem"),
+                       doctest::Contains("line 7: point index 2 is not below the point count 2"), mien::FileError);
+  write_text(dir / "ok.tem", "2\n1\t2\n3\t4\n1\n0\n2\n0 1\nextra text kept as it is\n");
+  CHECK(mien::read_point_file(dir / "ok.tem").tem_lines == "1\n0\n2\n0 1\nextra text kept as it is\n");
   write_text(dir / "nan.tem", "2\n1\t2\n3\tNaN\n0\n");
   CHECK_THROWS_WITH_AS(mien::read_point_file(dir / "nan.tem"), doctest::Contains("line 3: non-finite"), mien::FileError);
 
@@ -232,4 +245,31 @@ TEST_CASE("annotation: bad files are FileErrors naming the file and the problem"
   CHECK_THROWS_WITH_AS(mien::write_point_file(dir / "ok.json", nan_points), doctest::Contains("point 4"),
                        mien::FileError);
   CHECK(mien::read_file(dir / "ok.json") == json);
+}
+
+TEST_CASE("annotation: every prefix of a valid file either reads or is a FileError, never a crash") {
+  const auto dir = mien::test::temp_dir("annotation-prefixes");
+  const Shape points = random_points(30, 11);
+  for (const char* ext : {".json", ".pts", ".tem"}) {
+    const fs::path whole = dir / (std::string("whole") + ext);
+    mien::write_point_file(whole, points);
+    const std::string text = mien::read_file(whole);
+    int refused = 0, read = 0;
+    for (std::size_t n = 0; n < text.size(); ++n) {
+      write_text(dir / (std::string("cut") + ext), text.substr(0, n));
+      try {
+        const Shape got = mien::read_fcp30(dir / (std::string("cut") + ext));
+        // A cut that still reads must have lost nothing but trailing text.
+        CHECK(got == points);
+        ++read;
+      } catch (const mien::FileError&) {
+        ++refused;
+      }
+    }
+    INFO(ext, ": ", refused, " refused, ", read, " read");
+    // Only the cut of the final newline may still read: .json and .pts need their
+    // closing bracket, .tem its line definitions ("0" lines here).
+    CHECK(read == 1);
+    CHECK(refused == static_cast<int>(text.size()) - 1);
+  }
 }

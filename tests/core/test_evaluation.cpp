@@ -216,17 +216,22 @@ TEST_CASE("best_happy_degree finds the degree of a smile the model can make") {
   CHECK(mien::best_happy_degree(*r.model, neutral, real) == doctest::Approx(0.8437).epsilon(1e-6));
 }
 
-TEST_CASE("London smiles: none and paper agree with the measured figures") {
+TEST_CASE("London smiles: none, paper and the reach of the additive model agree with the measured figures") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   const auto pairs = mien::smile_pairs(mien::FaceSet::load(*data / "london"), "dlib");
   CHECK(pairs.size() == 69);
-  const auto rs = mien::evaluate_cross_validation(pairs, {mien::none_predictor(), mien::paper_predictor()}, 10);
+  const auto rs = mien::evaluate_cross_validation(
+      pairs, {mien::none_predictor(), mien::paper_predictor(), mien::model_best_degree_predictor("additive")}, 10);
   const auto& none = find(rs, "none").summary;
   const auto& paper = find(rs, "paper").summary;
-  // Measured (docs/evaluation.md): none mouth 0.1210, paper mouth 0.0796.
+  const auto& reach = find(rs, "additive@best-degree").summary;
+  // Measured (docs/evaluation.md, 10 folds): none mouth 0.1212, paper 0.0821,
+  // additive@best-degree 0.0595. `none` does not depend on the folds at all.
   CHECK(none.subjects == 69);
-  CHECK(none.mouth == doctest::Approx(0.1210).epsilon(0.005 / 0.121));
-  CHECK(paper.mouth == doctest::Approx(0.0796).epsilon(0.005 / 0.0796));
+  CHECK(none.mouth == doctest::Approx(0.1212).epsilon(0.0005 / 0.1212));
+  CHECK(paper.mouth == doctest::Approx(0.0821).epsilon(0.001 / 0.0821));
+  CHECK(reach.mouth == doctest::Approx(0.0595).epsilon(0.002 / 0.0595));
   CHECK(paper.mouth < none.mouth);
+  CHECK(reach.mouth < paper.mouth);
 }

@@ -9,9 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/evaluation.h"
+#include "mien/face_frame.h"
+#include "mien/face_set.h"
 #include "mien/model.h"
 #include "mien/model_rbf.h"
 #include "mien/paths.h"
+#include "mien/training_set.h"
 #include "test_common.h"
 
 namespace {
@@ -403,4 +407,95 @@ TEST_CASE("model: save is atomic: a failed save leaves the previous file") {
   const std::string before = mien::read_file(path);
   CHECK_THROWS_AS(mien::save_model(dir / "no-such-dir" / "m.json", *r.model), mien::FileError);
   CHECK(mien::read_file(path) == before);
+}
+
+namespace {
+
+double y_of(const std::vector<double>& d, int point) { return d[2 * static_cast<std::size_t>(point) + 1]; }
+
+}  // namespace
+
+TEST_CASE("default training set: 30 samples, happy measured, five emotions authored, AU directions") {
+  const auto set = mien::read_training_set(mien::test::assets() / "training" / "default.json");
+  REQUIRE(set.samples.size() == 30);
+  CHECK(set.provenance.find("10.6084/m9.figshare.5047666.v5") != std::string::npos);
+  CHECK(set.provenance.find("CC BY 4.0") != std::string::npos);
+  int measured = 0;
+  for (std::size_t i = 0; i < 30; ++i) {
+    const auto& s = set.samples[i];
+    const std::size_t emotion = i / 5;
+    CAPTURE(i);
+    CHECK(s.emotion == single(emotion, 1.0 - 0.1 * static_cast<double>(i % 5)));
+    CHECK(s.origin == (emotion == 0 ? "measured" : "authored"));
+    measured += s.origin == "measured";
+    CHECK(!s.note.empty());
+    // The face-frame points (inner eye corners 12, 14) never move in normalized units.
+    for (int p : {12, 14}) {
+      CHECK(std::abs(s.displacement[2 * p]) < 1e-12);
+      CHECK(std::abs(y_of(s.displacement, p)) < 1e-12);
+    }
+  }
+  CHECK(measured == 5);
+  // Degrees are ordered by strength: each degree moves the mouth corners less than the
+  // one above it (happy measured by quantile, the others by the measured curve).
+  for (std::size_t e = 0; e < 6; ++e)
+    for (std::size_t k = 0; k + 1 < 5; ++k) {
+      const auto& a = set.samples[5 * e + k].displacement;
+      const auto& b = set.samples[5 * e + k + 1].displacement;
+      double na = 0.0, nb = 0.0;
+      for (std::size_t c = 0; c < a.size(); ++c) na += a[c] * a[c], nb += b[c] * b[c];
+      CHECK(na > nb);
+    }
+  // y is up along the face. happy: corners (18, 22) up; sad: corners down, inner brows
+  // (4, 5) up; surprised: all brows up, lower lip (24) down; angry: inner brows down
+  // and inward (x of 4 grows, x of 5 shrinks); fear: brows up, lower lip down;
+  // disgusted: upper lip (20) up.
+  const auto& happy = set.samples[0].displacement;
+  const auto& sad = set.samples[5].displacement;
+  const auto& angry = set.samples[10].displacement;
+  const auto& fear = set.samples[15].displacement;
+  const auto& surprised = set.samples[20].displacement;
+  const auto& disgusted = set.samples[25].displacement;
+  CHECK(y_of(happy, 18) > 0.05);
+  CHECK(y_of(happy, 22) > 0.05);
+  CHECK(y_of(sad, 18) < 0.0);
+  CHECK(y_of(sad, 4) > 0.0);
+  for (int p = 0; p < 10; ++p) CHECK(y_of(surprised, p) > 0.0);
+  CHECK(y_of(surprised, 24) < -0.3);
+  CHECK(y_of(angry, 4) < 0.0);
+  CHECK(angry[2 * 4] > 0.0);
+  CHECK(angry[2 * 5] < 0.0);
+  CHECK(y_of(fear, 2) > 0.0);
+  CHECK(y_of(fear, 24) < 0.0);
+  CHECK(y_of(disgusted, 20) > 0.0);
+}
+
+TEST_CASE("default training set: the happy samples are the London smiles' strength quintiles") {
+  auto data = MIEN_REQUIRE_SHARED_DATA();
+  if (!data) return;
+  const auto& schema = mien::Schema::fcp30();
+  const auto faces = mien::FaceSet::load(*data / "london", schema);
+  std::vector<std::vector<double>> smiles;
+  for (const auto& p : faces.pairs("dlib")) smiles.push_back(mien::normalized_displacement(p.neutral->points, p.expressive->points, schema));
+  REQUIRE(smiles.size() == 69);
+  const auto degrees = mien::measured_happy_degrees(smiles, "London dlib smiles", schema);
+  const auto set = mien::read_training_set(mien::test::assets() / "training" / "default.json");
+  for (std::size_t k = 0; k < 5; ++k) CHECK(distance(set.samples[k].displacement, degrees[k].displacement) < 1e-12);
+}
+
+TEST_CASE("bundled models: trained from the default set with the paper's sigmas, reproduce it") {
+  const auto set = mien::read_training_set(mien::test::assets() / "training" / "default.json");
+  const auto samples = set.training_samples();
+  for (const char* kind : {"rbn1", "rbn2"}) {
+    CAPTURE(kind);
+    const auto model = mien::load_model(mien::test::assets() / "models" / (std::string(kind) + ".json"));
+    const auto& rbf = dynamic_cast<const mien::RbfModel&>(*model);
+    CHECK(rbf.sigma() == *mien::paper_sigma(kind));
+    CHECK(rbf.training_info()["source"] == "assets/training/default.json");
+    for (const auto& s : samples) {
+      if (std::string(kind) == "rbn2" && std::find(s.emotion.begin(), s.emotion.end(), 1.0) == s.emotion.end()) continue;
+      CHECK(distance(model->displacement_vector(s.emotion), s.displacement) < 1e-9);
+    }
+    for (double v : model->displacement_vector(EmotionVector{})) CHECK(v == 0.0);
+  }
 }

@@ -140,3 +140,23 @@ TEST_CASE("sigma: error paths") {
   CHECK_THROWS_AS(mien::leave_one_out_residuals(random_matrix(5, 2, 10), random_matrix(5, 1, 11), -1.0),
                   mien::DataError);
 }
+
+TEST_CASE("sigma: on RBN2's layout the LOO error does not depend on sigma") {
+  // Six unit vectors and the origin. Left out, an emotion e_k sees the five others at
+  // distance sqrt(2) and the origin at 1; its kernel row [a^2 x5, a] (a = e^(-1/2s^2))
+  // is exactly a times the origin's row [a x5, 1], and so is its normalizer, so the
+  // retrained network predicts at e_k what it has at the origin: the neutral, 0. Left
+  // out, the origin is predicted by symmetry as the mean of the six. No sigma is better.
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(7, 6);
+  for (int e = 0; e < 6; ++e) x(e, e) = 1.0;
+  Eigen::MatrixXd f = random_matrix(7, 5, 12);
+  f.row(6).setZero();
+  for (double sigma : {0.7, 1.0, 1.3}) {
+    CAPTURE(sigma);
+    const Eigen::MatrixXd r = mien::leave_one_out_residuals(x, f, sigma);
+    CHECK((r.topRows(6) - f.topRows(6)).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((r.row(6) + f.topRows(6).colwise().mean()).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  const mien::SigmaSearch s = mien::choose_sigma_loo(x, f, 9);
+  CHECK(s.best_sigma == s.table.front().sigma);  // a tie goes to the best-conditioned sigma
+}

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include <algorithm>
+
 #include "mien/error.h"
+#include "mien/training_set.h"
 #include "mien/model.h"
 #include "mien/model_additive.h"
 #include "test_common.h"
@@ -213,4 +216,28 @@ TEST_CASE("additive: bad training data are DataErrors naming the samples") {
   CHECK_THROWS_AS(AdditiveModel::train(moving_neutral, std::nullopt, ""), mien::DataError);
   CHECK_THROWS_AS(AdditiveModel::train({}, std::nullopt, ""), mien::DataError);
   CHECK_THROWS_AS(AdditiveModel::train(with_mixture(), -1.0, ""), mien::DataError);
+}
+
+TEST_CASE("additive: trained through train_model, saved and loaded through the model files") {
+  mien::TrainOptions o;
+  o.kind = "additive";
+  auto r = mien::train_model(with_mixture(), o, "test");
+  REQUIRE(r.model->kind() == "additive");
+  const auto dir = mien::test::temp_dir("additive");
+  mien::save_model(dir / "additive.json", *r.model);
+  auto back = mien::load_model(dir / "additive.json");
+  CHECK(back->kind() == "additive");
+  for (EmotionVector e : {emo(0.77), emo(1, 1), emo(0.3, 0.6, 0, 0, 0.2)}) CHECK(eval(*back, e) == eval(*r.model, e));
+  const auto kinds = mien::model_kinds();
+  CHECK(std::find(kinds.begin(), kinds.end(), "additive") != kinds.end());
+}
+
+TEST_CASE("additive: the bundled model reproduces the default training set") {
+  const auto samples = mien::read_training_set(mien::test::assets() / "training/default.json").training_samples();
+  auto m = mien::load_model(mien::test::assets() / "models/additive.json");
+  REQUIRE(m->kind() == "additive");
+  for (const auto& s : samples) {
+    const auto out = eval(*m, s.emotion);
+    for (std::size_t c = 0; c < out.size(); ++c) CHECK(out[c] == s.displacement[c]);
+  }
 }

@@ -361,3 +361,37 @@ TEST_CASE("warp: fold-overs are found when a landmark crosses its neighbours") {
   CHECK(mien::find_foldovers(cw, ref, ref).empty());
   CHECK(mien::find_foldovers(cw, ref, {{0, 0}, {0, 10}, {-10, 0}, {5, 5}}) == std::vector<int>{0});
 }
+
+TEST_CASE("warp: images one and two pixels wide, every channel count, clamped on all sides") {
+  // The widths where the vector paths' 4-byte texel reads have the least room (a width
+  // of 1 must take the one-pixel path); every sample is clamped somewhere.
+  for (int width : {1, 2, 3, 9}) {
+    for (int channels : {1, 2, 3, 4}) {
+      CAPTURE(width);
+      CAPTURE(channels);
+      const int height = 40;
+      const Image src = mien::test::test_picture(width, height, channels);
+      const std::vector<Vec2> from = {{0, 0}, {double(width), 0}, {double(width), height}, {0, height}};
+      // The destination quad stretches the source 7 times sideways, rotated a little.
+      const std::vector<Vec2> to = {{-3, 1}, {7.0 * width + 2, -2}, {7.0 * width - 1, height + 3}, {1, height - 1}};
+      const std::vector<Triangle> tris = {{0, 1, 2}, {0, 2, 3}};
+      Image dst = blank(7 * width, height, channels, 0);
+      Image expected = dst;
+      mien::warp_triangles(src, from, to, tris, dst);
+      // The reference on a source-sized canvas cannot hold the wider output: sample
+      // it here directly, pixel by pixel, through the same coverage.
+      for (const Triangle& t : tris) {
+        const Vec2 a = to[t[0]], b = to[t[1]], c = to[t[2]];
+        const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        mien::rasterize_triangle(a, b, c, dst.width, dst.height, [&](int x, int y) {
+          const Vec2 p{x + 0.5, y + 0.5};
+          const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
+          const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+          const Vec2 s = from[t[0]] + l1 * (from[t[1]] - from[t[0]]) + l2 * (from[t[2]] - from[t[0]]);
+          for (int ch = 0; ch < channels; ++ch) expected.at(x, y, ch) = to_level(sample_bilinear(src, s.x, s.y, ch));
+        });
+      }
+      CHECK(compare(dst, expected).max <= 1);
+    }
+  }
+}

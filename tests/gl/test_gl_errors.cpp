@@ -116,10 +116,10 @@ TEST_CASE("an image wider than GL_MAX_TEXTURE_SIZE is refused with the limit in 
   CHECK(message.find("GL_MAX_TEXTURE_SIZE") != std::string::npos);
 }
 
-TEST_CASE("read back sizes: 1x1, single rows and columns, odd widths, every channel count") {
+TEST_CASE("read back sizes: 1x1, single rows and columns, odd widths, 1 to 4 channels") {
   test::context();
   WarpRenderer renderer;
-  for (int channels : {1, 3, 4})
+  for (int channels : {1, 2, 3, 4})
     for (auto [w, h] : {std::pair{1, 1}, {1, 9}, {9, 1}, {5, 3}, {127, 2}, {2, 127}}) {
       CAPTURE(channels);
       CAPTURE(w);

@@ -85,6 +85,38 @@ TEST_CASE("draw_result: 1:1 into a canvas reproduces the warp; zoomed 2x each pi
   CHECK(canvas.read_back() == convert_channels(source, 4));
 }
 
+TEST_CASE("grey and grey+alpha images show as grey, both as the source and as the result") {
+  test::context();
+  const int w = 19, h = 11;
+  for (int channels : {1, 2}) {
+    CAPTURE(channels);
+    Image source = test::synthetic_image(w, h, channels, 9);
+    WarpRenderer warp;
+    warp.set_source(source);
+    std::vector<Vec2> corners = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    warp.set_mesh(corners, {{0, 1, 2}, {0, 2, 3}});
+    warp.set_destination(corners);
+    warp.render();
+    Canvas canvas;
+    canvas.resize(w, h);
+    for (bool result : {false, true}) {
+      CAPTURE(result);
+      canvas.begin();
+      if (result) warp.draw_result(ViewTransform::identity(w, h));
+      else warp.draw_source(ViewTransform::identity(w, h));
+      canvas.end();
+      Image shown = canvas.read_back();
+      std::size_t wrong = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          int grey = source.at(x, y, 0), alpha = channels == 2 ? source.at(x, y, 1) : 255;
+          if (pixel(shown, x, y) != glm::ivec4(grey, grey, grey, alpha)) ++wrong;
+        }
+      CHECK(wrong == 0);
+    }
+  }
+}
+
 TEST_CASE("overlays: points, the selected and next point, edges, arrows, highlights, each toggled") {
   test::context();
   const int size = 100;

@@ -84,7 +84,7 @@ Parity check_parity(const std::string& name, const Image& source, const std::vec
 
 TEST_CASE("GL warp with an identity mesh copies the image bit for bit") {
   test::context();
-  for (int channels : {1, 3, 4})
+  for (int channels : {1, 2, 3, 4})
     for (auto [w, h] : {std::pair{1, 1}, {3, 5}, {7, 2}, {257, 129}, {640, 480}}) {
       CAPTURE(channels);
       CAPTURE(w);

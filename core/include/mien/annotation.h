@@ -10,8 +10,12 @@
 //          number pixels with centres at integers (menpo/dlib): we add 0.5 on read and
 //          subtract 0.5 on write, here and nowhere else.
 //   .tem   WebMorph/Psychomorph: first line the count, then "x\ty" lines, then line
-//          definitions (kept verbatim when we re-write a file we read). Pixel corners
-//          at integers, like ours.
+//          definitions (kept verbatim when we re-write a file we read; checked on
+//          reading, because a cut .tem is only recognisable there). Pixel corners at
+//          integers, like ours.
+// Numbers are written with the shortest text that reads back as the same double, so
+// every round trip is bit-exact (for .pts: for coordinates >= 0.25 px, where the
+// -0.5 / +0.5 pair is exact in floating point).
 // Point counts: 30 = FCP30 in schema order; 68 = iBUG-68; 189 = FRL-189. The latter two
 // map to FCP30 through the tables in the schema (fcp30.md).
 
