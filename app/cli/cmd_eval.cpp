@@ -197,6 +197,8 @@ int cmd_eval(const Args& args) {
       .option("source", "NAME", "annotation source to use (default dlib)")
       .option("predictors", "LIST", "comma-separated predictor names (default: all)")
       .option("models", "LIST", "model kinds to include (default: every kind the project offers)")
+      .option("sigma", "paper|auto", "RBF width of rbn1 when trained on the training subjects: the paper's (default, "
+                                      "like the bundled models) or by leave-one-out")
       .flag("compare-models", "instead: compare the model kinds on a training set (leave-one-out on the degree "
                               "samples, mixture paths happy->sad and happy->surprised)")
       .option("training", "SET", "training set for --compare-models (default: the bundled default set)")
@@ -207,7 +209,9 @@ int cmd_eval(const Args& args) {
 
   const std::string source = p.value_or("source", "dlib");
   const auto kinds = p.has("models") ? split_list(*p.value("models")) : model_kinds();
-  const auto predictors = pick_predictors(standard_predictors(kinds), p.value("predictors"));
+  const std::string sigma = p.value_or("sigma", "paper");
+  if (sigma != "paper" && sigma != "auto") throw UsageError("--sigma must be paper or auto, got \"" + sigma + "\"");
+  const auto predictors = pick_predictors(standard_predictors(kinds, sigma == "auto"), p.value("predictors"));
 
   std::vector<PredictorResult> results;
   if (p.has("train") || p.has("test")) {

@@ -134,8 +134,11 @@ int cmd_train(const Args& args) {
   } else if (sigma_text == "paper") {
     options.sigma = paper_sigma(options.kind);
   } else {
+    // Not a number: bad usage (2). A number <= 0: a bad value for the network (1),
+    // like any other impossible training request.
     const double s = p.double_value("sigma", 0.0);
-    if (!std::isfinite(s) || s <= 0.0) throw UsageError("--sigma must be a number > 0, 'auto' or 'paper' (got " + sigma_text + ")");
+    if (!std::isfinite(s) || s <= 0.0)
+      throw Error("--sigma " + sigma_text + ": the RBF width must be a finite number > 0 (or 'auto' / 'paper')");
     options.sigma = s;
   }
   options.sigma_grid = p.int_value("sigma-grid", 25);

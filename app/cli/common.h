@@ -15,7 +15,7 @@ namespace mien::cli {
 /// Bundled defaults, relative to the asset directory (paths.h).
 inline constexpr const char* kDefaultFace = "faces/astronaut.png";
 inline constexpr const char* kDefaultFacePoints = "faces/astronaut.fcp.json";
-inline constexpr const char* kDefaultModel = "models/rbn2.json";
+inline constexpr const char* kDefaultModel = "models/additive.json";
 
 enum class Backend { cpu, gl };
 

@@ -36,7 +36,7 @@ void Messages::info(std::string m) {
 void Messages::error(std::string m) {
   log.push_back("error: " + m);
   status = "error: " + m;
-  pending_error = std::move(m);
+  pending_error += (pending_error.empty() ? "" : "\n") + m;  // several problems at once: all shown
 }
 
 int AppState::next_point() const {
@@ -734,34 +734,43 @@ void App::autosave_if_due() {
 }
 
 void App::update_stats() {
-  FrameStats& st = s.stats;
-  st.last_frame_ms = (now - last_frame_time_) * 1000.0;
+  s.stats.last_frame_ms = (now - last_frame_time_) * 1000.0;
   last_frame_time_ = now;
+}
+
+void App::note_frame_cost(double ms) {
+  FrameStats& st = s.stats;
+  st.cost_ms = ms;
   // Only frames that redrew the warp count: idle frames (waiting for events) would
   // make the average meaningless.
   if (live.warped_this_frame()) {
     ++st.frames_in_window;
     st.window_sum += st.last_frame_ms;
     st.window_max = std::max(st.window_max, st.last_frame_ms);
+    st.cost_sum += ms;
+    st.cost_max = std::max(st.cost_max, ms);
     st.warp_sum += live.warp_ms();
     ++st.warp_count;
   }
-  if (now - st.window_start >= 1.0) {
-    if (st.frames_in_window > 0) {
-      st.avg_ms = st.window_sum / st.frames_in_window;
-      st.max_ms = st.window_max;
-      st.warp_ms = st.warp_sum / std::max(1, st.warp_count);
-      if (s.options.stats) {
-        std::printf("stats: %d warped frames, frame avg %.2f ms max %.2f ms, warp+model avg %.2f ms (image %dx%d)\n",
-                    st.frames_in_window, st.avg_ms, st.max_ms, st.warp_ms, s.face.image.width, s.face.image.height);
-        std::fflush(stdout);
-      }
+  if (now - st.window_start < 1.0) return;
+  if (st.frames_in_window > 0) {
+    st.avg_ms = st.window_sum / st.frames_in_window;
+    st.max_ms = st.window_max;
+    st.warp_ms = st.warp_sum / std::max(1, st.warp_count);
+    st.avg_cost_ms = st.cost_sum / st.frames_in_window;
+    st.max_cost_ms = st.cost_max;
+    if (s.options.stats) {
+      std::printf("stats: %d warped frames; frame cost avg %.2f ms max %.2f ms; interval avg %.2f ms max %.2f ms; "
+                  "model+warp avg %.2f ms (image %dx%d)\n",
+                  st.frames_in_window, st.avg_cost_ms, st.max_cost_ms, st.avg_ms, st.max_ms, st.warp_ms,
+                  s.face.image.width, s.face.image.height);
+      std::fflush(stdout);
     }
-    st.frames_in_window = 0;
-    st.window_sum = st.window_max = st.warp_sum = 0.0;
-    st.warp_count = 0;
-    st.window_start = now;
   }
+  st.frames_in_window = 0;
+  st.window_sum = st.window_max = st.warp_sum = st.cost_sum = st.cost_max = 0.0;
+  st.warp_count = 0;
+  st.window_start = now;
 }
 
 void App::frame() {
@@ -948,8 +957,8 @@ void App::draw_status_bar() {
   const FrameStats& st = s.stats;
   ImGui::Text("%s", s.messages.status.c_str());
   char right[160];
-  std::snprintf(right, sizeof right, "points %zu/%zu  |  frame %.1f ms (while warping: avg %.1f, max %.1f)  warp %.1f ms",
-                s.edit.points.size(), s.schema->size(), st.last_frame_ms, st.avg_ms, st.max_ms, live.warp_ms());
+  std::snprintf(right, sizeof right, "points %zu/%zu  |  frame %.1f ms (while warping: avg %.1f, max %.1f)  model+warp %.1f ms",
+                s.edit.points.size(), s.schema->size(), st.cost_ms, st.avg_cost_ms, st.max_cost_ms, live.warp_ms());
   ImGui::SameLine(std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 16.0f, 300.0f));
   ImGui::TextDisabled("%s", right);
 }

@@ -43,6 +43,9 @@ class App {
     int key = 0;
     int mods = 0;
   };
+  /// Time the last frame took from NewFrame to after the buffer swap (ms): what a frame
+  /// costs, unlike the interval between frames, which waits for input.
+  void note_frame_cost(double ms);
   void on_key(int key, int mods) { key_queue_.push_back({key, mods}); }
   /// This frame's key presses (bindings consume theirs; panels may read the rest).
   const std::vector<KeyEvent>& key_events() const { return keys_; }

@@ -101,6 +101,9 @@ struct FrameStats {
   int frames_in_window = 0;
   double window_sum = 0.0, window_max = 0.0, window_start = 0.0;
   double warp_sum = 0.0;
+  double cost_ms = 0.0;                    ///< last frame's cost (NewFrame .. swap)
+  double cost_sum = 0.0, cost_max = 0.0;   ///< over warped frames of the report window
+  double avg_cost_ms = 0.0, max_cost_ms = 0.0;
   int warp_count = 0;
 };
 

@@ -100,6 +100,7 @@ int run_app(const std::vector<std::string>& args) {
           g_dropped.clear();
           idle_frames = 0;
         }
+        const double frame_start = glfwGetTime();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -117,6 +118,7 @@ int run_app(const std::vector<std::string>& args) {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         app.after_render(fb_w, fb_h);
         glfwSwapBuffers(window);
+        app.note_frame_cost((glfwGetTime() - frame_start) * 1000.0);
         if (std::string t = app.title(); t != title) {
           glfwSetWindowTitle(window, t.c_str());
           title = t;

@@ -131,32 +131,33 @@ std::vector<TrainingSample> model_training_samples(const std::string& kind, cons
 
 namespace {
 
-std::shared_ptr<const ExpressionModel> train_for(const std::string& kind, const std::vector<SmilePair>& train,
-                                                 const Schema& schema) {
+std::shared_ptr<const ExpressionModel> train_for(const std::string& kind, bool auto_sigma,
+                                                 const std::vector<SmilePair>& train, const Schema& schema) {
   TrainOptions options;
   options.kind = kind;
+  options.auto_sigma = auto_sigma && is_degree_model(kind) && kind != "additive";
   TrainResult r = train_model(model_training_samples(kind, train, schema), options, "mien eval");
   return std::shared_ptr<const ExpressionModel>(std::move(r.model));
 }
 
 }  // namespace
 
-PredictorSpec model_predictor(const std::string& kind, const Schema& schema) {
+PredictorSpec model_predictor(const std::string& kind, bool auto_sigma, const Schema& schema) {
   PredictorSpec spec;
   spec.name = kind;
-  spec.train = [kind, &schema](const std::vector<SmilePair>& train) -> SmilePredictFn {
-    auto model = train_for(kind, train, schema);
+  spec.train = [kind, auto_sigma, &schema](const std::vector<SmilePair>& train) -> SmilePredictFn {
+    auto model = train_for(kind, auto_sigma, train, schema);
     return [model, &schema](const SmilePair& test) { return model->synthesize(test.neutral, happy(1.0), schema); };
   };
   return spec;
 }
 
-PredictorSpec model_best_degree_predictor(const std::string& kind, const Schema& schema) {
+PredictorSpec model_best_degree_predictor(const std::string& kind, bool auto_sigma, const Schema& schema) {
   PredictorSpec spec;
   spec.name = kind + "@best-degree";
   spec.oracle = true;
-  spec.train = [kind, &schema](const std::vector<SmilePair>& train) -> SmilePredictFn {
-    auto model = train_for(kind, train, schema);
+  spec.train = [kind, auto_sigma, &schema](const std::vector<SmilePair>& train) -> SmilePredictFn {
+    auto model = train_for(kind, auto_sigma, train, schema);
     return [model, &schema](const SmilePair& test) {
       const double t = best_happy_degree(*model, test.neutral, test.smile, 0.0, 1.5, 300, schema);
       return model->synthesize(test.neutral, happy(t), schema);

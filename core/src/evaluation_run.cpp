@@ -53,7 +53,8 @@ std::vector<PredictorResult> evaluate_split(const std::vector<SmilePair>& train,
   return results;
 }
 
-std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& kinds, const Schema& schema) {
+std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& kinds, bool auto_sigma,
+                                               const Schema& schema) {
   std::vector<PredictorSpec> out = {none_predictor(),
                                     paper_predictor(),
                                     paper_no_rotation_predictor(),
@@ -61,8 +62,8 @@ std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& k
                                     paper_no_standardize_predictor(),
                                     adaptive_predictor(schema),
                                     regressed_predictor(schema)};
-  for (const auto& k : kinds) out.push_back(model_predictor(k, schema));
-  for (const auto& k : kinds) out.push_back(model_best_degree_predictor(k, schema));
+  for (const auto& k : kinds) out.push_back(model_predictor(k, auto_sigma, schema));
+  for (const auto& k : kinds) out.push_back(model_best_degree_predictor(k, auto_sigma, schema));
   return out;
 }
 

@@ -148,8 +148,9 @@ Image convert_channels(const Image& image, int channels) {
     if (out_colour) {
       d[0] = r, d[1] = g, d[2] = b;
     } else {
-      // ITU-R BT.601 luma, the weights stb_image uses, rounded to nearest.
-      d[0] = static_cast<std::uint8_t>((77u * r + 150u * g + 29u * b + 128u) >> 8);
+      // BT.601 luma exactly as stb_image computes it (truncating), so that
+      // load_image(path, 1) and convert_channels(load_image(path), 1) agree.
+      d[0] = static_cast<std::uint8_t>((77u * r + 150u * g + 29u * b) >> 8);
     }
     if (out_alpha) d[channels - 1] = a;
   }

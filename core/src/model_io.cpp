@@ -85,7 +85,7 @@ std::unique_ptr<ExpressionModel> load_model(const std::filesystem::path& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw FileError(path.string(), std::string("not valid JSON (truncated or corrupt?): ") + e.what());
   }
   try {

@@ -4,7 +4,7 @@ add_executable(mien_test_imgdiff imgdiff.cpp)
 target_link_libraries(mien_test_imgdiff PRIVATE mien_core)
 
 set(MIEN_CLI_CASES help usage_errors neutral_is_exact happy_moves_mouth gl_matches_cpu bad_input
-    warp_repeat convert_round_trip train_models detect_bundled)
+    warp_repeat convert_round_trip train_models detect_bundled sheet_and_eval)
 foreach(case IN LISTS MIEN_CLI_CASES)
   add_test(NAME "cli: ${case}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${case})
   set_tests_properties("cli: ${case}" PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300

@@ -121,6 +121,17 @@ detect_bundled)
   grep -q "not available" <<<"$out" && skip "built without dlib"
   expect 0 "$MIEN" overlay --face "$face" --fcp "$work/auto.json" -o "$work/overlay.png"
   [ -s "$work/overlay.png" ] || fail "no overlay written" ;;
+sheet_and_eval)
+  expect 0 "$MIEN" sheet -o "$work/sheet.png"
+  [ -s "$work/sheet.png" ] || fail "no sheet written"
+  expect 1 "$MIEN" sheet --model "$work/none.json" -o "$work/sheet2.png"; contains "none.json"
+  expect 1 "$MIEN" eval --data "$work/no-such-set"; contains "no-such-set"
+  if [ -f "$SHARED_DATA/london/fcp30.csv" ]; then
+    expect 0 "$MIEN" eval --data "$SHARED_DATA/london" --folds 5 --predictors none,paper
+    contains "predictor=none subjects=69"; contains "predictor=paper subjects=69"
+  else
+    echo "note: ../shared/data absent, eval on the London set was not run"
+  fi ;;
 *)
   echo "unknown case $case_name"; exit 2 ;;
 esac

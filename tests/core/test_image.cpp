@@ -76,8 +76,11 @@ TEST_CASE("image: PNG round trip is exact for grey, grey+alpha, RGB and RGBA") {
     CHECK(back.height == 23);
     CHECK(back.channels == c);
     CHECK(back == img);
-    // Asking for a channel count converts like convert_channels.
-    CHECK(mien::load_image(p, 4) == mien::convert_channels(img, 4));
+    // Asking stb for a channel count converts exactly like convert_channels.
+    for (int want : {1, 2, 3, 4}) {
+      INFO("loaded as ", want);
+      CHECK(mien::load_image(p, want) == mien::convert_channels(img, want));
+    }
   }
 }
 
@@ -88,11 +91,11 @@ TEST_CASE("image: channel conversion replicates grey, drops or adds alpha, weigh
   const Image rgb = mien::convert_channels(rgba, 3);
   CHECK(rgb.pixels == std::vector<std::uint8_t>{255, 0, 0, 10, 200, 30});
   const Image grey = mien::convert_channels(rgb, 1);
-  // BT.601 in 8-bit fixed point: (77 r + 150 g + 29 b + 128) >> 8.
-  CHECK(grey.pixels == std::vector<std::uint8_t>{77, (77 * 10 + 150 * 200 + 29 * 30 + 128) >> 8});
+  // BT.601 in 8-bit fixed point, truncated like stb_image: (77 r + 150 g + 29 b) >> 8.
+  CHECK(grey.pixels == std::vector<std::uint8_t>{76, (77 * 10 + 150 * 200 + 29 * 30) >> 8});
   const Image back = mien::convert_channels(grey, 4);
-  CHECK(back.pixels == std::vector<std::uint8_t>{77, 77, 77, 255, grey.pixels[1], grey.pixels[1], grey.pixels[1], 255});
-  CHECK(mien::convert_channels(rgba, 2).pixels == std::vector<std::uint8_t>{77, 10, grey.pixels[1], 255});
+  CHECK(back.pixels == std::vector<std::uint8_t>{76, 76, 76, 255, grey.pixels[1], grey.pixels[1], grey.pixels[1], 255});
+  CHECK(mien::convert_channels(rgba, 2).pixels == std::vector<std::uint8_t>{76, 10, grey.pixels[1], 255});
 }
 
 TEST_CASE("image: JPEG loads; a real London photo is 675 x 675 RGB") {

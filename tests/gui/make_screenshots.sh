@@ -21,7 +21,8 @@ shot() {  # shot NAME ARGS... : runs the app until its script quits
 }
 
 # A synthesized "happy" photo stands in for an expressive photo of the subject.
-shot export-happy "$WORK/demo/astronaut.png" --exec "wait 3; mix.preset.happy; mix.export-frame $WORK/demo/astronaut_happy.png; wait 2; file.quit-discard"
+shot_quiet() { timeout 60 xvfb-run -a -s "-screen 0 1280x800x24" "$MIEN" --window-size 1280x800 --no-autosave "$@"; }
+shot_quiet "$WORK/demo/astronaut.png" --exec "wait 3; mix.preset.happy; mix.export-frame $WORK/demo/astronaut_happy.png; wait 2; file.quit-discard"
 
 shot annotate "$WORK/demo/astronaut.png" --view annotate --exec "wait 3;
   edit.remove-last-point; edit.remove-last-point; edit.remove-last-point; edit.remove-last-point;

@@ -116,11 +116,15 @@ std::vector<TrainingSample> model_training_samples(const std::string& kind,
 /// True for kinds trained on several degrees per emotion ("rbn1", "additive").
 bool is_degree_model(const std::string& kind);
 
-/// A project model evaluated at happy = 1 (name = kind).
-PredictorSpec model_predictor(const std::string& kind, const Schema& schema = Schema::fcp30());
+/// A project model evaluated at happy = 1 (name = kind). The RBF kinds train at the
+/// paper's sigma (like the bundled models) unless `auto_sigma`, which picks it by
+/// leave-one-out for the degree models (a one-sample model has nothing to leave out).
+PredictorSpec model_predictor(const std::string& kind, bool auto_sigma = false,
+                              const Schema& schema = Schema::fcp30());
 /// `<kind>@best-degree`: per test subject the happy degree in [0, 1.5] whose synthesized
 /// smile has the smallest mean error against the real smile (oracle: a reach measure).
-PredictorSpec model_best_degree_predictor(const std::string& kind, const Schema& schema = Schema::fcp30());
+PredictorSpec model_best_degree_predictor(const std::string& kind, bool auto_sigma = false,
+                                          const Schema& schema = Schema::fcp30());
 
 /// The happy degree in [lo, hi] minimizing the mean smile-frame error of
 /// model.synthesize(neutral, happy = t) against `real`: a grid of `steps` intervals, then
@@ -190,6 +194,7 @@ std::vector<PredictorResult> evaluate_split(const std::vector<SmilePair>& train,
 /// paper-regressed, then per
 /// model kind `<kind>` and `<kind>@best-degree`.
 std::vector<PredictorSpec> standard_predictors(const std::vector<std::string>& model_kinds,
+                                               bool auto_sigma = false,
                                                const Schema& schema = Schema::fcp30());
 
 /// A readable table of results (one row per predictor).

@@ -7,7 +7,8 @@
 
 namespace mien {
 
-/// Row-major, top row first, interleaved channels (1 = grey, 3 = RGB, 4 = RGBA).
+/// Row-major, top row first, interleaved channels (1 = grey, 2 = grey + alpha, 3 = RGB,
+/// 4 = RGBA; load_image with channels 0 may return 2 for a grey+alpha PNG).
 struct Image {
   int width = 0;
   int height = 0;
@@ -28,15 +29,20 @@ struct Image {
 /// Largest width or height accepted; checked from the header before any allocation.
 inline constexpr int kMaxImageSide = 16384;
 
-/// Loads PNG or JPEG. `channels` 0 keeps the file's own count. FileError for a missing
-/// file, an unreadable/truncated/corrupt image, or one whose header claims a side
-/// above kMaxImageSide.
+/// Loads PNG or JPEG (recognised by their magic bytes, not the extension). `channels` 0
+/// keeps the file's own count, 1-4 converts. FileError "<path>: <problem>" for a missing
+/// or empty file, another format, an unreadable/truncated/corrupt image (a JPEG must
+/// end with its end-of-image marker), or a header that claims a side above
+/// kMaxImageSide (checked before any pixel memory is allocated).
 Image load_image(const std::filesystem::path& path, int channels = 0);
 
-/// Writes a PNG atomically (temporary file beside it, then rename). FileError on failure.
+/// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
+/// previous file is untouched and FileError names the path. Refuses an empty image or
+/// one whose pixel count does not match width x height x channels.
 void save_png(const std::filesystem::path& path, const Image& image);
 
-/// Converts between channel counts (grey <-> RGB <-> RGBA; alpha 255 when added).
+/// Converts between channel counts (grey <-> RGB <-> RGBA; alpha 255 when added; colour
+/// to grey by BT.601 luma (77 R + 150 G + 29 B) >> 8, as stb_image does on loading).
 Image convert_channels(const Image& image, int channels);
 
 }  // namespace mien

@@ -8,8 +8,11 @@
 // Model file (JSON, version 1):
 //   {"format":"mien-model", "version":1, "kind":"rbn1"|"rbn2"|"additive",
 //    "emotions":[the paper's order, binding], "schema":"fcp30", ...kind-specific...,
-//    "training":{"source":..., "samples":m, "origins":{"measured":a,"authored":b,
-//                "annotated":c}, "trained":"ISO date", ...}}
+//    "training":{"source":..., "samples":m (trained on), "source_samples":(offered),
+//                "origins":{"measured":a,"authored":b,"annotated":c}, "trained":"ISO date",
+//                "sigma_choice", "condition_number", "min/max_input_distance",
+//                "max_training_error_base", "neutral", "notes"}}
+// Written with save_model: identifying fields first, one weight row per line.
 // For rbn1/rbn2 the kind-specific part is
 //    "sigma":s, "centres":[[6 numbers] x m+1], "centre_labels":[m+1 strings],
 //    "weights":[[60 numbers] x m+1] (standardized units), "standard_values":[60].
