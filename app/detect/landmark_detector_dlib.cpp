@@ -67,7 +67,7 @@ std::vector<DetectedFace> detect_faces(const Image& image) {
     DetectedFace f;
     // dlib puts pixel centres at integers; mien at +0.5 (design.md): convert here, once.
     for (unsigned i = 0; i < shape.num_parts(); ++i)
-      f.ibug68.push_back({shape.part(i).x() + 0.5, shape.part(i).y() + 0.5});
+      f.ibug68.push_back({static_cast<double>(shape.part(i).x()) + 0.5, static_cast<double>(shape.part(i).y()) + 0.5});
     f.fcp30 = map_to_fcp30(f.ibug68, PointLayout::ibug68);
     f.left = static_cast<double>(d.rect.left());
     f.top = static_cast<double>(d.rect.top());

@@ -10,6 +10,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "cli/common.h"
 #include "gui/documents.h"
 #include "gui/presets.h"
 #include "mien/error.h"
@@ -66,7 +67,7 @@ bool program_on_path(const std::string& name) {
 /// The bundled face's points scaled into [0,1]^2: the template of the schematic face.
 Shape load_schematic() {
   try {
-    Annotation a = read_annotation(asset_path("faces/astronaut.fcp.json"));
+    Annotation a = read_annotation(asset_path(cli::kDefaultFacePoints));
     if (a.points.empty()) return {};
     Vec2 lo = a.points[0], hi = a.points[0];
     for (const Vec2& p : a.points) {
@@ -96,13 +97,13 @@ App::App(AppOptions options, GLFWwindow* window) : layout(options.layout_file), 
   register_commands();
 
   if (s.options.files.empty() && !s.options.no_default_face) {
-    open_path(asset_path("faces/astronaut.png"));
+    open_path(asset_path(cli::kDefaultFace));
   }
   for (const std::string& f : s.options.files) open_path(f);
   if (!s.model.model) {
     try {
-      s.model.model = load_model(asset_path("models/rbn2.json"));
-      s.model.label = "rbn2.json (bundled)";
+      s.model.model = load_model(asset_path(cli::kDefaultModel));
+      s.model.label = std::filesystem::path(cli::kDefaultModel).filename().string() + " (bundled)";
       ++s.model.revision;
     } catch (const std::exception& e) {
       s.messages.info(std::string("no default model: ") + e.what());
