@@ -13,6 +13,7 @@ packages=(
   libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev python3-glad  # GL, window, UI, loader
   libgl1-mesa-dri libglx-mesa0                          # llvmpipe for windows without a GPU
   libdlib-dev libdlib-data                              # automatic landmarks (dlib 68-point model)
+  libjpeg-dev libblas-dev liblapack-dev                 # dlib's CMake config links these by path
   doctest-dev libbenchmark-dev                          # tests and benchmarks
   xvfb xauth xdotool imagemagick                        # the GUI test (virtual display, clicks, screenshots)
 )
