@@ -25,9 +25,9 @@ int cmd_overlay(const Args& args) {
       .option("output", "OUT.png", "the PNG to write", "o");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
-  const std::string face_path = p.value_or("face", asset_path(kDefaultFace).string());
-  const std::string fcp_path = p.value_or("fcp", p.has("face") ? "" : asset_path(kDefaultFacePoints).string());
-  if (fcp_path.empty()) throw UsageError("--face was given without --fcp");
+  const FaceFiles files = face_files(p);
+  const std::string& face_path = files.image;
+  const std::string& fcp_path = files.points;
   const int scale = p.int_value("scale", 2);
   if (scale < 1 || scale > 8) throw UsageError("--scale: expected 1 to 8");
 

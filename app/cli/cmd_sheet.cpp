@@ -103,9 +103,9 @@ int cmd_sheet(const Args& args) {
       .epilog("Example: mien sheet --model assets/models/additive.json -o docs/figures/sheet_additive.png");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
-  const std::string face_path = p.value_or("face", asset_path(kDefaultFace).string());
-  const std::string fcp_path = p.value_or("fcp", p.has("face") ? "" : asset_path(kDefaultFacePoints).string());
-  if (fcp_path.empty()) throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");
+  const FaceFiles files = face_files(p);
+  const std::string& face_path = files.image;
+  const std::string& fcp_path = files.points;
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const int tile = p.int_value("tile", 192);
   if (tile < 32 || tile > 1024) throw UsageError("--tile must be between 32 and 1024 pixels");

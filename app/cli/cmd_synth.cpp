@@ -27,9 +27,9 @@ int cmd_synth(const Args& args) {
       .epilog("Example: mien synth --emotion happy=1 -o happy.png");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
-  const std::string face_path = p.value_or("face", asset_path(kDefaultFace).string());
-  const std::string fcp_path = p.value_or("fcp", p.has("face") ? "" : asset_path(kDefaultFacePoints).string());
-  if (fcp_path.empty()) throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");
+  const FaceFiles files = face_files(p);
+  const std::string& face_path = files.image;
+  const std::string& fcp_path = files.points;
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const EmotionVector emotion = parse_emotion(p.value_or("emotion", ""));
   const Backend backend = parse_backend(p.value_or("backend", "cpu"));

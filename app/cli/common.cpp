@@ -6,6 +6,7 @@
 #include "cli/args.h"
 #include "gl/headless_warp.h"
 #include "mien/error.h"
+#include "mien/paths.h"
 #include "mien/warp.h"
 
 namespace mien::cli {
@@ -29,6 +30,13 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
   }
   if (used) *used = Backend::cpu;
   return warp_image(source, from, to, triangles);
+}
+
+FaceFiles face_files(const ArgParser& parser) {
+  if (parser.has("face") && !parser.has("fcp"))
+    throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");
+  return {parser.value_or("face", asset_path(kDefaultFace).string()),
+          parser.value_or("fcp", asset_path(kDefaultFacePoints).string())};
 }
 
 void check_points_fit(const Shape& points, const Image& image, const std::string& points_path) {

@@ -19,6 +19,18 @@ inline constexpr const char* kDefaultModel = "models/additive.json";
 
 enum class Backend { cpu, gl };
 
+class ArgParser;
+
+/// A neutral face and its FCP file, as the --face / --fcp options chose them.
+struct FaceFiles {
+  std::string image;
+  std::string points;
+};
+
+/// Reads --face and --fcp: both default to the bundled face; a --face without --fcp is
+/// a UsageError (another photo's points would be silently wrong).
+FaceFiles face_files(const ArgParser& parser);
+
 /// "cpu" | "gl"; UsageError otherwise.
 Backend parse_backend(const std::string& name);
 

@@ -106,6 +106,9 @@ void AnnotatePanel::draw_side(App& app) {
   ImGui::SameLine();
   if (ImGui::Button("Remove last")) app.commands.run("edit.remove-last-point");
   ImGui::SameLine();
+  if (ImGui::Button("Auto-place")) app.commands.run("edit.auto-place");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("place all 30 points with dlib's face landmark model (Ctrl+D)");
+  ImGui::SameLine();
   if (ImGui::Button("Fit")) app.commands.run("view.fit");
   if (ImGui::Button("Save (Ctrl+S)")) app.commands.run("file.save");
   app.layout.item("annotate.save");

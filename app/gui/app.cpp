@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "cli/common.h"
+#include "detect/landmark_detector.h"
 #include "gui/documents.h"
 #include "gui/presets.h"
 #include "mien/error.h"
@@ -533,6 +534,26 @@ void App::register_commands() {
     s.annotate = {};
     points_changed();
   }, [this] { return !s.edit.points.empty(); });
+
+  // The paper's future work: dlib places all 30 points; the user then corrects them.
+  add("edit.auto-place", "Auto-place all points (dlib)", "Ctrl+D", [this](const std::string&) {
+    try {
+      const auto faces = detect::detect_faces(convert_channels(s.face.image, 3));
+      if (faces.empty()) {
+        s.messages.error("auto-place: no face found in " + s.face.image_path.filename().string());
+        return;
+      }
+      record("auto-place points");
+      s.edit.points = faces.front().fcp30;
+      s.annotate.selected = -1;
+      s.annotate.replace = -1;
+      points_changed();
+      s.messages.info("auto-placed 30 points (dlib, confidence " + std::to_string(faces.front().score) +
+                      "): check them, drag any that are off");
+    } catch (const std::exception& e) {
+      s.messages.error(std::string("auto-place: ") + e.what());
+    }
+  }, [this] { return s.face.has_image() && detect::detection_available(); });
 
   add("view.annotate", "Annotate", "F1", [this](const std::string&) { set_view(View::annotate); });
   add("view.train", "Train", "F2", [this](const std::string&) { set_view(View::train); });

@@ -98,7 +98,7 @@ TEST_CASE("image: channel conversion replicates grey, drops or adds alpha, weigh
   CHECK(mien::convert_channels(rgba, 2).pixels == std::vector<std::uint8_t>{76, 10, grey.pixels[1], 255});
 }
 
-TEST_CASE("image: JPEG loads; a real London photo is 675 x 675 RGB") {
+TEST_CASE("image: a JPEG we made loads with its size and channels") {
   const auto dir = mien::test::temp_dir("image-jpeg");
   write_bytes(dir / "made.jpg", jpeg_bytes(64, 48));
   const Image made = mien::load_image(dir / "made.jpg");
@@ -106,7 +106,9 @@ TEST_CASE("image: JPEG loads; a real London photo is 675 x 675 RGB") {
   CHECK(made.height == 48);
   CHECK(made.channels == 3);
   CHECK(mien::load_image(dir / "made.jpg", 1).channels == 1);
+}
 
+TEST_CASE("image: a real London photo loads as 675 x 675 RGB") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   const Image london = mien::load_image(*data / "london" / "images" / "001_neutral.jpg");
@@ -149,9 +151,12 @@ TEST_CASE("image: missing, empty, corrupt and truncated files are FileErrors") {
   }
   write_bytes(dir / "cut.jpg", jpg.substr(0, jpg.size() / 2));
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "cut.jpg"), doctest::Contains("truncated JPEG"), mien::FileError);
+}
 
+TEST_CASE("image: a real London JPEG cut short is a FileError") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
+  const auto dir = mien::test::temp_dir("image-bad-real");
   const std::string real = mien::read_file(*data / "london" / "images" / "002_smile.jpg");
   write_bytes(dir / "real-cut.jpg", real.substr(0, real.size() * 2 / 3));
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "real-cut.jpg"), doctest::Contains("truncated JPEG"), mien::FileError);

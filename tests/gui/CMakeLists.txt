@@ -19,3 +19,7 @@ target_link_libraries(mien_gui_logic_tests PRIVATE mien_core mien_test_main mien
 target_compile_definitions(mien_gui_logic_tests PRIVATE ${MIEN_TEST_DEFINES})
 doctest_discover_tests(mien_gui_logic_tests TEST_PREFIX "gui-logic: "
   PROPERTIES LABELS "gui" ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR}")
+
+add_test(NAME "gui: auto_place" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_auto_place.sh)
+set_tests_properties("gui: auto_place" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240
+  ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
