@@ -361,9 +361,15 @@ void App::export_animation(const fs::path& folder) {
     }
     std::string done = "exported " + std::to_string(frames) + " frames to " + folder.string();
     if (ffmpeg_available) {
-      const std::string cmd = "ffmpeg -y -loglevel error -framerate 25 -i '" + (folder / "frame_%03d.png").string() +
-                              "' '" + (folder / "animation.gif").string() + "'";
-      done += std::system(cmd.c_str()) == 0 ? " and animation.gif" : " (ffmpeg failed to make the GIF)";
+      // GIF with a palette made from the frames themselves (ffmpeg's default palette
+      // bands skin badly), and an H.264 MP4 (even sides, yuv420p: what players accept).
+      const std::string input = "ffmpeg -y -loglevel error -framerate 25 -i '" + (folder / "frame_%03d.png").string() + "' ";
+      const std::string gif = input + "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse' '" +
+                              (folder / "animation.gif").string() + "'";
+      const std::string mp4 = input + "-vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -pix_fmt yuv420p '" +
+                              (folder / "animation.mp4").string() + "'";
+      done += std::system(gif.c_str()) == 0 ? ", animation.gif" : " (ffmpeg failed to make the GIF)";
+      done += std::system(mp4.c_str()) == 0 ? " and animation.mp4" : " (ffmpeg failed to make the MP4)";
     } else {
       done += " (no GIF/video: ffmpeg is not on PATH)";
     }

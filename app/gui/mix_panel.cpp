@@ -78,7 +78,7 @@ void MixPanel::draw_side(App& app) {
     ImGui::SliderInt("frames", &s.mix.export_frames, 2, 120);
     ImGui::SameLine();
     if (ImGui::Button("Animation...")) app.commands.run("mix.export-animation");
-    if (app.ffmpeg_available) ImGui::TextDisabled("PNG sequence + animation.gif (ffmpeg)");
+    if (app.ffmpeg_available) ImGui::TextDisabled("PNG sequence + animation.gif + animation.mp4 (ffmpeg)");
     else ImGui::TextWrapped("PNG sequence only: ffmpeg is not on PATH, so no GIF or video "
                             "(Debian: apt install ffmpeg).");
   }
