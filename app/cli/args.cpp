@@ -1,6 +1,9 @@
 #include "cli/args.h"
+#include "cli/common.h"
 
+#include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -155,17 +158,21 @@ EmotionVector parse_emotion(const std::string& text) {
   std::stringstream ss(text);
   for (std::string part; std::getline(ss, part, ',');) parts.push_back(part);
   auto number = [&](const std::string& s, const std::string& what) {
-    std::size_t used = 0;
+    // from_chars: decimal only (no hex, no leading spaces), the whole text or nothing.
     double v = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != s.size() || s.empty() || !std::isfinite(v))
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v))
       throw UsageError("--emotion: " + what + ": expected a number, got '" + s + "'");
+    if (v < kEmotionMin || v > kEmotionMax) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", kEmotionMin, kEmotionMax);
+      throw UsageError("--emotion: " + what + "=" + s + " is outside " + range +
+                       ": the models are trained on [0, 1] and only extrapolate a little");
+    }
     return v;
   };
+  if (text.back() == ',' || text.front() == ',' || text.find(",,") != std::string::npos)
+    throw UsageError("--emotion: empty entry in '" + text + "'");
   const bool named = text.find('=') != std::string::npos;
   if (!named) {
     if (parts.size() != kEmotionCount)
@@ -174,6 +181,7 @@ EmotionVector parse_emotion(const std::string& text) {
     for (std::size_t i = 0; i < kEmotionCount; ++i) e[i] = number(parts[i], std::string(kEmotionNames[i]));
     return e;
   }
+  std::array<bool, kEmotionCount> seen{};
   for (const auto& part : parts) {
     const auto eq = part.find('=');
     if (eq == std::string::npos) throw UsageError("--emotion: '" + part + "' is not name=value");
@@ -182,6 +190,8 @@ EmotionVector parse_emotion(const std::string& text) {
     if (index < 0)
       throw UsageError("--emotion: unknown emotion '" + name +
                        "' (one of happy, sad, angry, fear, surprised, disgusted)");
+    if (seen[static_cast<std::size_t>(index)]) throw UsageError("--emotion: " + name + " is given twice");
+    seen[static_cast<std::size_t>(index)] = true;
     e[static_cast<std::size_t>(index)] = number(part.substr(eq + 1), name);
   }
   return e;

@@ -25,6 +25,7 @@ int cmd_overlay(const Args& args) {
       .option("output", "OUT.png", "the PNG to write", "o");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
+  require_extension(out, ".png", "--output");
   const FaceFiles files = face_files(p);
   const std::string& face_path = files.image;
   const std::string& fcp_path = files.points;

@@ -103,6 +103,7 @@ int cmd_sheet(const Args& args) {
       .epilog("Example: mien sheet --model assets/models/additive.json -o docs/figures/sheet_additive.png");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
+  require_extension(out, ".png", "--output");
   const FaceFiles files = face_files(p);
   const std::string& face_path = files.image;
   const std::string& fcp_path = files.points;

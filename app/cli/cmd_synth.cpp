@@ -8,6 +8,7 @@
 #include "cli/cli.h"
 #include "cli/common.h"
 #include "mien/annotation.h"
+#include "mien/error.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 #include "mien/model.h"
@@ -33,6 +34,10 @@ int cmd_synth(const Args& args) {
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const EmotionVector emotion = parse_emotion(p.value_or("emotion", ""));
   const Backend backend = parse_backend(p.value_or("backend", "cpu"));
+  // Every output's format is checked before any work, so a bad --points-out cannot
+  // leave a PNG behind.
+  require_extension(out, ".png", "--output");
+  if (const auto pts = p.value("points-out")) require_point_extension(*pts, "--points-out");
 
   const Image face = load_image(face_path);
   const Shape neutral = read_fcp30(fcp_path);
@@ -51,12 +56,19 @@ int cmd_synth(const Args& args) {
 
   Backend used = Backend::cpu;
   const Image result = warp_on(backend, face, mesh.vertices, moved, mesh.triangles, &used);
-  save_png(out, result);
+  // The points first: if they cannot be written (unwritable folder, non-finite
+  // coordinates), no PNG is left behind either.
   if (const auto pts = p.value("points-out")) {
     if (std::filesystem::path(*pts).extension() == ".json")
       write_annotation(*pts, Annotation{expressive, std::filesystem::absolute(face_path)});
     else
       write_point_file(*pts, expressive);
+  }
+  try {
+    save_png(out, result);
+  } catch (const Error&) {
+    if (const auto pts = p.value("points-out")) std::filesystem::remove(*pts);  // no half-done output
+    throw;
   }
 
   double max_move = 0;

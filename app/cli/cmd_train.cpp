@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/args.h"
+#include "cli/common.h"
 #include "cli/cli.h"
 #include "mien/draw.h"
 #include "mien/error.h"
@@ -145,6 +146,8 @@ int cmd_train(const Args& args) {
   if (options.sigma_grid < 2 || options.sigma_grid > 1000) throw UsageError("--sigma-grid must be between 2 and 1000");
   options.average_duplicates = p.has("average-duplicates");
   const auto plot_path = p.value("sigma-plot");
+  require_extension(out, ".json", "--output");
+  if (plot_path) require_extension(*plot_path, ".png", "--sigma-plot");
   if (plot_path && !options.auto_sigma) throw UsageError("--sigma-plot needs --sigma auto");
 
   const TrainingSet set = read_training_set(set_path);
@@ -159,6 +162,8 @@ int cmd_train(const Args& args) {
 
   if (result.sigma_search) print_table(*result.sigma_search);
   for (const auto& note : result.notes) std::printf("note: %s\n", note.c_str());
+  if (plot_path && !result.sigma_search)
+    throw UsageError("--sigma-plot: the " + options.kind + " model has no sigma to search (use rbn1 or rbn2)");
   if (plot_path) {
     const std::string title = "leave-one-out error vs sigma: " + options.kind + ", " +
                               std::to_string(result.samples) + " samples + neutral";
@@ -175,11 +180,17 @@ int cmd_train(const Args& args) {
   std::printf("trained %s from %s: %zu samples (+ the neutral at the zero vector)\n", options.kind.c_str(),
               set_path.c_str(), result.samples);
   std::printf("training time: %.1f us (network solve), %.1f us in all%s\n", r.seconds * 1e6, total * 1e6,
-              options.auto_sigma ? " with the sigma search" : "");
-  std::printf("sigma: %.6g (%s)\n", r.sigma,
-              options.auto_sigma ? "automatic, leave-one-out" : (sigma_text == "paper" ? "the paper's" : "given"));
-  std::printf("input distances: min %.6g, max %.6g\n", r.min_input_distance, r.max_input_distance);
-  std::printf("conditioning: cond_2(A) = %.4g\n", r.condition_number);
+              result.sigma_search ? " with the sigma search" : "");
+  // A model without an RBF system (additive with no mixed samples) has no sigma,
+  // distances or conditioning to report: say so instead of printing zeros.
+  if (r.condition_number > 0) {
+    std::printf("sigma: %.6g (%s)\n", r.sigma,
+                result.sigma_search ? "automatic, leave-one-out" : (sigma_text == "paper" ? "the paper's" : "given"));
+    std::printf("input distances: min %.6g, max %.6g\n", r.min_input_distance, r.max_input_distance);
+    std::printf("conditioning: cond_2(A) = %.4g\n", r.condition_number);
+  } else {
+    std::printf("sigma: none (the %s model solves no RBF system for these samples)\n", options.kind.c_str());
+  }
   std::printf("max training error: %.3g base\n", r.max_training_error);
   if (plot_path) std::printf("wrote %s\n", plot_path->c_str());
   std::printf("wrote %s\n", out.c_str());

@@ -31,7 +31,9 @@ int cmd_warp(const Args& args) {
   const std::string out = p.required("output");
   Backend backend = parse_backend(p.value_or("backend", "cpu"));
   const int repeat = p.int_value("repeat", 1);
-  if (repeat < 1) throw UsageError("--repeat: expected a positive count, got " + std::to_string(repeat));
+  if (repeat < 1 || repeat > 10000)
+    throw UsageError("--repeat: expected a count from 1 to 10000, got " + std::to_string(repeat));
+  require_extension(out, ".png", "--output");
 
   const Image image = load_image(image_path);
   const Shape from = read_point_file(from_path).points;
@@ -39,8 +41,9 @@ int cmd_warp(const Args& args) {
   if (from.size() != to.size())
     throw FileError(to_path, "has " + std::to_string(to.size()) + " points but " + from_path + " has " +
                                  std::to_string(from.size()));
-  check_points_fit(from, image, from_path);
-  check_points_fit(to, image, to_path);
+  check_points_fit(from, image, from_path, 0.5);
+  check_points_fit(to, image, to_path, 0.5);
+  check_distinct_points(from, from_path);
 
   std::vector<Vec2> from_vertices, to_vertices;
   std::vector<Triangle> triangles;

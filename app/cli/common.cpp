@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/args.h"
 #include "gl/headless_warp.h"
@@ -39,14 +40,34 @@ FaceFiles face_files(const ArgParser& parser) {
           parser.value_or("fcp", asset_path(kDefaultFacePoints).string())};
 }
 
-void check_points_fit(const Shape& points, const Image& image, const std::string& points_path) {
-  // A face's points may sit slightly outside a tight crop, never far outside it.
-  const double margin = 0.5 * std::max(image.width, image.height);
+void require_extension(const std::string& path, const std::string& extension, const std::string& option) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != extension)
+    throw UsageError(option + " " + path + ": expected a " + extension + " file (the extension picks the format)");
+}
+
+void require_point_extension(const std::string& path, const std::string& option) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".json" && ext != ".pts" && ext != ".tem")
+    throw UsageError(option + " " + path + ": unknown point format '" + ext + "' (use .json, .pts or .tem)");
+}
+
+void check_distinct_points(const Shape& points, const std::string& points_path) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j)
+      if (std::abs(points[i].x - points[j].x) < 1e-6 && std::abs(points[i].y - points[j].y) < 1e-6)
+        throw FileError(points_path, "points " + std::to_string(i) + " and " + std::to_string(j) +
+                                         " coincide: a mesh over them would tear the image");
+}
+
+void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,
+                      double margin_fraction) {
+  const double margin = margin_fraction * std::max(image.width, image.height);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec2 p = points[i];
     if (p.x < -margin || p.y < -margin || p.x > image.width + margin || p.y > image.height + margin)
       throw FileError(points_path, "point " + std::to_string(i) + " (" + std::to_string(p.x) + ", " +
-                                       std::to_string(p.y) + ") lies far outside the " +
+                                       std::to_string(p.y) + ") lies outside the " +
                                        std::to_string(image.width) + "x" + std::to_string(image.height) +
                                        " image: is this the annotation of another photo?");
   }

@@ -41,8 +41,27 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
               const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
               Backend* used = nullptr);
 
-/// Checks the points lie within (a generous margin of) the image, so a swapped or
-/// wrong annotation file is caught with a message rather than warped into nonsense.
-void check_points_fit(const Shape& points, const Image& image, const std::string& points_path);
+/// Checks the points lie within the image (a face's FCPs: `margin_fraction` 0.02 of the
+/// image size) or within a generous margin of it (a bare warp's points: 0.5), so a
+/// swapped or wrong annotation file is caught with a message rather than warped into
+/// nonsense. FileError naming the file and the first point outside.
+void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,
+                      double margin_fraction = 0.02);
+
+/// UsageError unless `path` ends in `extension` (".png", ".json"): the extension of an
+/// output picks its format, so one we cannot write is refused before any work is done.
+void require_extension(const std::string& path, const std::string& extension, const std::string& option);
+
+/// UsageError unless `path` is a point file we can write (.json, .pts, .tem).
+void require_point_extension(const std::string& path, const std::string& option);
+
+/// FileError naming the file and both indices when two points coincide (within 1e-6
+/// px): a mesh over them would have a collapsed triangle and tear the image.
+void check_distinct_points(const Shape& points, const std::string& points_path);
+
+/// Sliders beyond this range are refused: the models are trained on [0, 1] and
+/// extrapolate sensibly a little past it, not to 1e10.
+inline constexpr double kEmotionMin = -1.0;
+inline constexpr double kEmotionMax = 2.0;
 
 }  // namespace mien::cli

@@ -34,6 +34,14 @@ usage_errors)
   expect 2 "$MIEN" synth --emotion joy=1 -o "$work/x.png"; contains "unknown emotion 'joy'"
   expect 2 "$MIEN" synth --emotion happy=abc -o "$work/x.png"; contains "expected a number"
   expect 2 "$MIEN" synth --backend vulkan -o "$work/x.png"; contains "'cpu' or 'gl'"
+  expect 2 "$MIEN" synth --emotion happy=1e10 -o "$work/x.png"; contains "outside [-1, 2]"
+  expect 2 "$MIEN" synth --emotion happy=1,happy=0.5 -o "$work/x.png"; contains "given twice"
+  expect 2 "$MIEN" synth --emotion happy=0x1 -o "$work/x.png"; contains "expected a number"
+  expect 2 "$MIEN" synth --emotion happy=1, -o "$work/x.png"; contains "empty entry"
+  expect 2 "$MIEN" synth -o "$work/x.jpg"; contains "expected a .png file"
+  expect 2 "$MIEN" synth --emotion happy=1 -o "$work/x.png" --points-out "$work/p.txt"; contains "unknown point format"
+  expect 2 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind additive --sigma-plot "$work/s.png" -o "$work/m.json"
+  contains "no sigma to search"
   expect 2 "$MIEN" warp --image "$face" -o "$work/x.png"; contains "--from"
   expect 2 "$MIEN" nonsense; contains "unknown command"
   [ ! -e "$work/x.png" ] || fail "a usage error left an output file" ;;
@@ -74,6 +82,11 @@ bad_input)
   expect 1 "$MIEN" synth --face "$face" --fcp "$work/truncated.json" -o "$work/out.png"; contains "truncated.json"
   expect 1 "$MIEN" synth --model "$work/missing-model.json" -o "$work/out.png"; contains "missing-model.json"
   [ ! -e "$work/out.png" ] || fail "a failed synth left an output file"
+  expect 1 "$MIEN" synth --emotion happy=1 -o "$work/out.png" --points-out "$work/no-such-dir/p.pts"
+  [ ! -e "$work/out.png" ] || fail "a synth whose --points-out failed left its PNG"
+  convert_out=$("$MIEN" convert "$fcp" "$work/dup.pts")
+  awk 'NR==5 { print "   181.000 188.000"; next } NR==4 { print "   181.000 188.000"; next } { print }' "$work/dup.pts" > "$work/dup2.pts"
+  expect 1 "$MIEN" warp --image "$face" --from "$work/dup2.pts" --to "$work/dup.pts" -o "$work/out.png"; contains "coincide"
   # The last good file survives a failed run.
   expect 0 "$MIEN" synth -o "$work/good.png"
   sum=$(md5sum < "$work/good.png")
