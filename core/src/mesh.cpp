@@ -8,6 +8,8 @@
 
 #include "mien/error.h"
 #include "mien/mesh.h"
+#include "mien/schema.h"
+#include "mesh_constraints.h"
 
 namespace mien {
 namespace {
@@ -32,7 +34,7 @@ bool near_any(const std::vector<Vec2>& vertices, Vec2 p, double distance) {
 /// upper and lower inner lip on one pixel) are separated for the triangulation only,
 /// the later one nudged down by a hair, so both keep their own vertex and the triangles
 /// between them open up when the expressive face moves them apart.
-std::vector<Triangle> triangulate_mesh(const Mesh& mesh) {
+std::vector<Triangle> triangulate_mesh(const Mesh& mesh, const std::vector<std::pair<int, int>>& keep_edges = {}) {
   std::vector<Vec2> points = mesh.vertices;
   double extent = 1.0;
   for (const Vec2& p : points) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
@@ -40,7 +42,9 @@ std::vector<Triangle> triangulate_mesh(const Mesh& mesh) {
   for (std::size_t i = 0; i < mesh.landmark_count; ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) < nudge) points[i].y += nudge;
-  return delaunay_triangulation(points);
+  std::vector<Triangle> triangles = delaunay_triangulation(points);
+  detail::recover_edges(points, triangles, keep_edges);
+  return triangles;
 }
 
 void check_landmarks(const Shape& landmarks, const char* what) {
@@ -84,7 +88,10 @@ Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height, 
   }
   for (const Vec2& p : border)
     if (!near_any(mesh.vertices, p, kAnchorMinDistance)) mesh.vertices.push_back(p);
-  mesh.triangles = triangulate_mesh(mesh);
+  // An FCP30 face keeps its lip lines as mesh edges (the schema's "contours").
+  const Schema& schema = Schema::fcp30();
+  mesh.triangles = triangulate_mesh(mesh, landmarks.size() == schema.size() ? schema.contour_edges()
+                                                                           : std::vector<std::pair<int, int>>{});
   return mesh;
 }
 

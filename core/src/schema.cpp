@@ -115,6 +115,20 @@ Schema Schema::load(const std::filesystem::path& path) {
   if (s.frame_left_ < 0 || s.frame_left_ >= n || s.frame_right_ < 0 || s.frame_right_ >= n ||
       s.frame_left_ == s.frame_right_)
     r.fail("frame", "\"left\" and \"right\" must be two different point indices below " + std::to_string(n));
+  if (const auto c = doc.find("contours"); c != doc.end()) {
+    if (!c->is_object()) r.fail("contours", "must be an object of point chains");
+    for (const auto& [name, chain] : c->items()) {
+      if (name == "note") continue;
+      const std::vector<int> ids = r.index_list(*c, name, n, "contours");
+      if (ids.size() < 2) r.fail("contours." + name, "a chain needs at least two points");
+      for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+        const std::pair<int, int> e{std::min(ids[k], ids[k + 1]), std::max(ids[k], ids[k + 1])};
+        if (e.first == e.second) r.fail("contours." + name, "repeats point " + std::to_string(e.first));
+        if (std::find(s.contour_edges_.begin(), s.contour_edges_.end(), e) == s.contour_edges_.end())
+          s.contour_edges_.push_back(e);
+      }
+    }
+  }
   return s;
 }
 

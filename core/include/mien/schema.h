@@ -42,12 +42,17 @@ class Schema {
   int frame_left() const { return frame_left_; }
   int frame_right() const { return frame_right_; }
 
+  /// Segments (i, j) the warp mesh must keep as edges: consecutive points of the
+  /// schema's "contours" (the lip lines), without duplicates. May be empty.
+  const std::vector<std::pair<int, int>>& contour_edges() const { return contour_edges_; }
+
   /// Pairs (i, j) of points that mirror each other left/right (from names L <-> R).
   std::vector<std::pair<int, int>> mirror_pairs() const;
 
  private:
   std::string name_;
   std::vector<SchemaPoint> points_;
+  std::vector<std::pair<int, int>> contour_edges_;
   int frame_left_ = -1;
   int frame_right_ = -1;
 };
