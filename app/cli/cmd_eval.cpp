@@ -226,6 +226,9 @@ int cmd_eval(const Args& args) {
     const int folds = p.int_value("folds", 10);
     if (folds < 2) throw UsageError("--folds must be at least 2 (cross-validation needs a part to test)");
     const auto pairs = load_pairs(dir, source);
+    if (static_cast<std::size_t>(folds) > pairs.size())
+      throw UsageError("--folds " + std::to_string(folds) + ": more folds than the " + std::to_string(pairs.size()) +
+                       " subjects in " + dir);
     std::printf("%d-fold cross-validation by subject: %zu subjects from %s, source %s\n", folds, pairs.size(),
                 dir.c_str(), source.c_str());
     results = evaluate_cross_validation(pairs, predictors, folds);
