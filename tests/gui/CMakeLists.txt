@@ -4,7 +4,7 @@
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME "gui: annotate_mix_save" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_annotate_mix.py)
-  set_tests_properties("gui: annotate_mix_save" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240
+  set_tests_properties("gui: annotate_mix_save" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK xvfb
     ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
 endif()
 
@@ -21,5 +21,5 @@ doctest_discover_tests(mien_gui_logic_tests TEST_PREFIX "gui-logic: "
   PROPERTIES LABELS "gui" ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR}")
 
 add_test(NAME "gui: auto_place" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_auto_place.sh)
-set_tests_properties("gui: auto_place" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240
+set_tests_properties("gui: auto_place" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK xvfb
   ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
