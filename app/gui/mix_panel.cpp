@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "cli/common.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
 #include "gui/presets.h"
@@ -27,14 +28,7 @@ void MixPanel::draw_side(App& app) {
   if (s.model.model) ImGui::TextDisabled("kind %s", s.model.model->kind().c_str());
   if (ImGui::Button("Load model...")) app.commands.run("model.load");
   ImGui::Spacing();
-  for (std::size_t i = 0; i < kEmotionCount; ++i) {
-    const std::string name(kEmotionNames[i]);
-    const double lo = 0.0, hi = 1.0;
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
-    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
-    app.undo_guard("slider " + name);
-    app.layout.item("mix.slider." + name);
-  }
+  draw_emotion_sliders(app, "mix.slider.");
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
   app.layout.item("mix.reset");
   ImGui::SameLine();
@@ -179,6 +173,21 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
       neutral.view.scale = synthesized.view.scale;
       neutral.view.offset = synthesized.view.offset;
     }
+  }
+}
+
+
+void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
+  auto& s = app.s;
+  for (std::size_t i = 0; i < kEmotionCount; ++i) {
+    const std::string name(kEmotionNames[i]);
+    const double lo = 0.0, hi = 1.0;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
+    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
+    // Ctrl+click lets a user type any value; keep it within what the CLI accepts too.
+    s.edit.mix[i] = std::clamp(s.edit.mix[i], cli::kEmotionMin, cli::kEmotionMax);
+    app.undo_guard("slider " + name);
+    app.layout.item(layout_prefix + name);
   }
 }
 

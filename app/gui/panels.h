@@ -59,4 +59,8 @@ struct TeachPanel {
 /// The schematic face of the guided placement, `next` lit. Size in screen points.
 void draw_schematic_face(const App& app, int next, ImVec2 size);
 
+/// The six emotion sliders (paper order) over the shared slider state, one undo step
+/// per drag; `layout_prefix` names them for --print-layout ("mix.slider.").
+void draw_emotion_sliders(App& app, const std::string& layout_prefix);
+
 }  // namespace mien::gui

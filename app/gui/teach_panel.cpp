@@ -56,14 +56,7 @@ void TeachPanel::draw_side(App& app) {
   ImGui::Checkbox("show the synthesized face", &show_synthesized);
   ImGui::Separator();
   ImGui::TextWrapped("Sliders (the same as in Mix):");
-  for (std::size_t i = 0; i < kEmotionCount; ++i) {
-    const std::string name(kEmotionNames[i]);
-    const double lo = 0.0, hi = 1.0;
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
-    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
-    app.undo_guard("slider " + name);
-    app.layout.item("teach.slider." + name);
-  }
+  draw_emotion_sliders(app, "teach.slider.");
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
   ImGui::Separator();
   ImGui::TextWrapped(
