@@ -171,6 +171,24 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
   return set;
 }
 
+namespace {
+
+/// A real expression moves no landmark by more than about one eye distance; a value of
+/// several bases is a wrong annotation or a typo, and would train a model that throws
+/// the face off the image. The bound is generous on purpose: the largest
+/// authored motion is 0.48 base, the largest measured smile motion 0.4.
+constexpr double kMaxPlausibleDisplacement = 2.0;
+
+void check_plausible(const std::vector<double>& displacement, const std::string& where) {
+  for (std::size_t c = 0; c < displacement.size(); ++c)
+    if (!std::isfinite(displacement[c]) || std::abs(displacement[c]) > kMaxPlausibleDisplacement)
+      throw DataError(where + ": displacement of point " + std::to_string(c / 2) + (c % 2 ? " (y)" : " (x)") +
+                      " is " + std::to_string(displacement[c]) + " base; more than 2 base (twice the inner-eye-corner distance) is not a "
+                      "facial expression");
+}
+
+}  // namespace
+
 std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) const {
   std::vector<TrainingSample> out;
   const std::size_t n = schema.size();
@@ -196,6 +214,7 @@ std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) 
         throw DataError(in_file + entry + who + ": " + err.what());
       }
       t.source = e.annotation_path.empty() ? entry + " (inline)" : e.annotation_path.generic_string();
+      check_plausible(t.displacement, in_file + entry + who);
       out.push_back(std::move(t));
     }
   }
@@ -205,6 +224,7 @@ std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) 
     if (d.displacement.size() != 2 * n)
       throw DataError(in_file + entry + ": displacement has " + std::to_string(d.displacement.size()) +
                       " values, expected " + std::to_string(2 * n));
+    check_plausible(d.displacement, in_file + entry);
     out.push_back({d.emotion, d.displacement, entry + " (" + d.origin + ")"});
   }
   return out;

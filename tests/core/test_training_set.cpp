@@ -191,3 +191,16 @@ TEST_CASE("training set: incomplete or degenerate labelled entries are DataError
   CHECK_THROWS_WITH_AS(set.training_samples(), doctest::Contains("subjects[0].expressive[0] (subject \"anna\"): face frame"),
                        mien::DataError);
 }
+
+TEST_CASE("training set: an implausible displacement is a DataError naming the entry and the point") {
+  const auto dir = mien::test::temp_dir("trainingset-implausible");
+  mien::TrainingSet set = example_set();
+  set.samples[0].displacement[2 * 24 + 1] = 1e308;  // a typo'd lower-lip y, far beyond any face
+  mien::write_training_set(dir / "set.json", set);
+  const auto read = mien::read_training_set(dir / "set.json");
+  CHECK_THROWS_WITH_AS(read.training_samples(), doctest::Contains("samples[0]: displacement of point 24 (y)"),
+                       mien::DataError);
+  set.samples[0].displacement[2 * 24 + 1] = 1.9;  // large, but within the bound
+  mien::write_training_set(dir / "set.json", set);
+  CHECK(mien::read_training_set(dir / "set.json").training_samples().size() == 3);
+}
