@@ -26,15 +26,12 @@ int cmd_overlay(const Args& args) {
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
   require_extension(out, ".png", "--output");
-  const FaceFiles files = face_files(p);
-  const std::string& face_path = files.image;
-  const std::string& fcp_path = files.points;
   const int scale = p.int_value("scale", 2);
   if (scale < 1 || scale > 8) throw UsageError("--scale: expected 1 to 8");
 
-  const Image face = convert_channels(load_image(face_path), 3);
-  const Shape points = read_fcp30(fcp_path);
-  check_points_fit(points, face, fcp_path);
+  const NeutralFace neutral = load_neutral_face(p, 3);
+  const Image& face = neutral.image;
+  const Shape& points = neutral.points;
 
   // Nearest-neighbour enlargement keeps the photo's pixels visible under the marks.
   Image canvas(face.width * scale, face.height * scale, 3);

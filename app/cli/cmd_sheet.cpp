@@ -104,17 +104,14 @@ int cmd_sheet(const Args& args) {
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
   require_extension(out, ".png", "--output");
-  const FaceFiles files = face_files(p);
-  const std::string& face_path = files.image;
-  const std::string& fcp_path = files.points;
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const int tile = p.int_value("tile", 192);
   if (tile < 32 || tile > 1024) throw UsageError("--tile must be between 32 and 1024 pixels");
   const Backend backend = parse_backend(p.value_or("backend", "cpu"));
 
-  const Image face = convert_channels(load_image(face_path), 3);
-  const Shape neutral = read_fcp30(fcp_path);
-  check_points_fit(neutral, face, fcp_path);
+  const NeutralFace input = load_neutral_face(p, 3);
+  const Image& face = input.image;
+  const Shape& neutral = input.points;
   const auto model = load_model(model_path);
   const Mesh mesh = build_face_mesh(neutral, face.width, face.height);
   const auto crop = face_crop(neutral, face);

@@ -28,9 +28,6 @@ int cmd_synth(const Args& args) {
       .epilog("Example: mien synth --emotion happy=1 -o happy.png");
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
-  const FaceFiles files = face_files(p);
-  const std::string& face_path = files.image;
-  const std::string& fcp_path = files.points;
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const EmotionVector emotion = parse_emotion(p.value_or("emotion", ""));
   const Backend backend = parse_backend(p.value_or("backend", "cpu"));
@@ -39,9 +36,10 @@ int cmd_synth(const Args& args) {
   require_extension(out, ".png", "--output");
   if (const auto pts = p.value("points-out")) require_point_extension(*pts, "--points-out");
 
-  const Image face = load_image(face_path);
-  const Shape neutral = read_fcp30(fcp_path);
-  check_points_fit(neutral, face, fcp_path);
+  const NeutralFace input = load_neutral_face(p);
+  const Image& face = input.image;
+  const Shape& neutral = input.points;
+  const std::string& face_path = input.files.image;
   const auto model = load_model(model_path);
 
   const Shape expressive = model->synthesize(neutral, emotion);

@@ -6,6 +6,7 @@
 
 #include "cli/args.h"
 #include "gl/headless_warp.h"
+#include "mien/annotation.h"
 #include "mien/error.h"
 #include "mien/paths.h"
 #include "mien/warp.h"
@@ -58,6 +59,15 @@ void check_distinct_points(const Shape& points, const std::string& points_path) 
       if (std::abs(points[i].x - points[j].x) < 1e-6 && std::abs(points[i].y - points[j].y) < 1e-6)
         throw FileError(points_path, "points " + std::to_string(i) + " and " + std::to_string(j) +
                                          " coincide: a mesh over them would tear the image");
+}
+
+NeutralFace load_neutral_face(const ArgParser& parser, int channels) {
+  NeutralFace face;
+  face.files = face_files(parser);
+  face.image = load_image(face.files.image, channels);
+  face.points = read_fcp30(face.files.points);
+  check_points_fit(face.points, face.image, face.files.points);
+  return face;
 }
 
 void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,

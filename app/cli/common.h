@@ -31,6 +31,16 @@ struct FaceFiles {
 /// a UsageError (another photo's points would be silently wrong).
 FaceFiles face_files(const ArgParser& parser);
 
+/// A neutral face as the commands need it: photo and FCPs loaded and checked to fit.
+struct NeutralFace {
+  FaceFiles files;
+  Image image;
+  Shape points;  ///< pixels, FCP30
+};
+
+/// face_files + load_image (`channels` 0 keeps the file's) + read_fcp30 + check_points_fit.
+NeutralFace load_neutral_face(const ArgParser& parser, int channels = 0);
+
 /// "cpu" | "gl"; UsageError otherwise.
 Backend parse_backend(const std::string& name);
 

@@ -36,15 +36,7 @@ FaceFrame unscaled_frame(const Shape& s, const Schema& schema) {
 
 std::vector<double> displacement_in(FrameOf frame_of, const Shape& neutral, const Shape& expressive,
                                     const Schema& schema) {
-  const Shape n = frame_of(neutral, schema).to_normalized(neutral);
-  const Shape e = frame_of(expressive, schema).to_normalized(expressive);
-  std::vector<double> d;
-  d.reserve(2 * n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    d.push_back(e[i].x - n[i].x);
-    d.push_back(e[i].y - n[i].y);
-  }
-  return d;
+  return displacement_in_frames(frame_of(neutral, schema), neutral, frame_of(expressive, schema), expressive);
 }
 
 Shape apply_in(FrameOf frame_of, const Shape& neutral, const std::vector<double>& d, const Schema& schema) {

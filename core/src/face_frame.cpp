@@ -108,8 +108,15 @@ std::vector<double> normalized_displacement(const Shape& neutral_pixels, const S
     throw DataError("displacement: expected two shapes of " + std::to_string(schema.size()) +
                     " points, got " + std::to_string(neutral_pixels.size()) + " (neutral) and " +
                     std::to_string(expressive_pixels.size()) + " (expressive)");
-  const Shape n = FaceFrame::of(neutral_pixels, schema).to_normalized(neutral_pixels);
-  const Shape e = FaceFrame::of(expressive_pixels, schema).to_normalized(expressive_pixels);
+  return displacement_in_frames(FaceFrame::of(neutral_pixels, schema), neutral_pixels,
+                                FaceFrame::of(expressive_pixels, schema), expressive_pixels);
+}
+
+std::vector<double> displacement_in_frames(const FaceFrame& neutral_frame, const Shape& neutral_pixels,
+                                           const FaceFrame& expressive_frame, const Shape& expressive_pixels) {
+  assert(neutral_pixels.size() == expressive_pixels.size());
+  const Shape n = neutral_frame.to_normalized(neutral_pixels);
+  const Shape e = expressive_frame.to_normalized(expressive_pixels);
   std::vector<double> d;
   d.reserve(2 * n.size());
   for (std::size_t i = 0; i < n.size(); ++i) {

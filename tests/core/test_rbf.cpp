@@ -5,9 +5,12 @@
 
 #include "mien/error.h"
 #include "mien/rbf.h"
+#include "core/random_matrix.h"
 #include "test_common.h"
 
 namespace {
+
+using mien::test::random_matrix;
 
 using mien::DataError;
 using mien::RbfNetwork;
@@ -21,15 +24,6 @@ Eigen::MatrixXd rbn1_inputs() {
   for (int e = 0; e < 6; ++e)
     for (int d = 0; d < 5; ++d) x(row++, e) = 1.0 - 0.1 * d;
   return x;  // last row stays zero: the neutral face
-}
-
-Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = u(rng);
-  return m;
 }
 
 }  // namespace

@@ -5,18 +5,12 @@
 #include "mien/error.h"
 #include "mien/rbf.h"
 #include "mien/sigma_selection.h"
+#include "core/random_matrix.h"
 #include "test_common.h"
 
 namespace {
 
-Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = u(rng);
-  return m;
-}
+using mien::test::random_matrix;
 
 Eigen::MatrixXd without_row(const Eigen::MatrixXd& m, Eigen::Index skip) {
   Eigen::MatrixXd out(m.rows() - 1, m.cols());

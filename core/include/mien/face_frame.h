@@ -57,6 +57,11 @@ std::vector<double> normalized_displacement(const Shape& neutral_pixels,
 /// face's normalized coordinates, de-normalize with the neutral face's frame. Pixels.
 /// Commutes with similarity transforms of the neutral face (rotation, scale, shift).
 /// DataError for a wrong size, a non-finite value or a degenerate neutral frame.
+/// The same, with each face normalized in the frame given for it (the evaluation's
+/// ablations pass frames without rotation or scale). Shapes must have equal sizes.
+std::vector<double> displacement_in_frames(const FaceFrame& neutral_frame, const Shape& neutral_pixels,
+                                           const FaceFrame& expressive_frame, const Shape& expressive_pixels);
+
 Shape apply_normalized_displacement(const Shape& neutral_pixels,
                                     const std::vector<double>& displacement,
                                     const Schema& schema = Schema::fcp30());
