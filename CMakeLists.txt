@@ -39,7 +39,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # At run time MIEN_ASSETS / MIEN_SHADERS override these.
 set(MIEN_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 set(MIEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
-set(MIEN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+# The real faces (London set, lisa set: CC BY 4.0, see data/*/ATTRIBUTION.md) live in the
+# repository; MIEN_SHARED_DATA at run time points the tests at another copy.
+set(MIEN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(core)
 if(MIEN_BUILD_APP)

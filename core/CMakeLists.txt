@@ -8,6 +8,7 @@ target_link_libraries(mien_core
   PRIVATE PkgConfig::STB Threads::Threads mien_warnings)
 target_compile_definitions(mien_core PRIVATE
   MIEN_DEFAULT_ASSET_DIR="${MIEN_ASSET_DIR}"
+  MIEN_DEFAULT_DATA_DIR="${MIEN_SHARED_DATA_DIR}"
   MIEN_VERSION_STRING="${PROJECT_VERSION}")
 # GLM: radians everywhere, no deprecated degree APIs.
 target_compile_definitions(mien_core PUBLIC GLM_FORCE_RADIANS)

@@ -1,7 +1,7 @@
 # Test suites. Labels say what a test needs:
 #   core  pure C++ (no GL, no display)     gl   an OSMesa context (no display)
 #   cli   the mien executable end to end   gui  Xvfb + xdotool
-# Tests that read ../shared/data print "SKIPPED: <reason>" and are reported as skipped
+# Tests that read data/ print "SKIPPED: <reason>" and are reported as skipped
 # by CTest when it is absent (a user's fresh clone has no ../shared).
 find_package(doctest REQUIRED)
 include(doctest)

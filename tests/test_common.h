@@ -12,7 +12,7 @@
 
 namespace mien::test {
 
-/// ../shared/data when present (MIEN_SHARED_DATA overrides), else nullopt.
+/// data/ when present (MIEN_SHARED_DATA overrides), else nullopt.
 inline std::optional<std::filesystem::path> shared_data() {
   std::filesystem::path p = MIEN_TEST_SHARED_DATA;
   if (const char* env = std::getenv("MIEN_SHARED_DATA")) p = env;
@@ -33,12 +33,12 @@ inline std::filesystem::path temp_dir(const std::string& name) {
 
 }  // namespace mien::test
 
-/// Use at the top of a test that needs ../shared/data:
+/// Use at the top of a test that needs data/:
 ///   auto data = MIEN_REQUIRE_SHARED_DATA();
 /// CTest reports the test as skipped (SKIP_REGULAR_EXPRESSION "SKIPPED:").
 #define MIEN_REQUIRE_SHARED_DATA()                                                        \
   ([]() {                                                                                 \
     auto d = mien::test::shared_data();                                                   \
-    if (!d) MESSAGE("SKIPPED: ../shared/data is absent (set MIEN_SHARED_DATA to run this)"); \
+    if (!d) MESSAGE("SKIPPED: data/ is absent (set MIEN_SHARED_DATA to run this)"); \
     return d;                                                                             \
   }())

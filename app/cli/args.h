@@ -13,14 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "mien/error.h"
 #include "mien/types.h"
 
 namespace mien::cli {
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using mien::UsageError;  // core/include/mien/error.h: bad usage, exit 2
 
 class ArgParser {
  public:
@@ -66,8 +64,5 @@ class ArgParser {
   std::vector<std::string> positional_;
 };
 
-/// "happy=0.8,sad=0.2" -> vector in paper order. Also accepts six comma-separated
-/// numbers. UsageError naming the bad part (unknown emotion, not a number, non-finite).
-EmotionVector parse_emotion(const std::string& text);
 
 }  // namespace mien::cli

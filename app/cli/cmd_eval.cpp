@@ -18,7 +18,6 @@
 namespace mien::cli {
 namespace {
 
-constexpr const char* kDefaultData = "../shared/data/london";
 constexpr const char* kDefaultTraining = "training/default.json";
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -32,8 +31,8 @@ std::vector<std::string> split_list(const std::string& text) {
 std::vector<SmilePair> load_pairs(const std::filesystem::path& dir, const std::string& source) {
   if (!std::filesystem::is_regular_file(dir / "fcp30.csv"))
     throw FileError(dir.string(), "no fcp30.csv here: give a face set in the London layout with --data DIR "
-                                  "(or --train DIR --test DIR); the default is " +
-                                      std::string(kDefaultData) + " relative to the current directory");
+                                  "(or --train DIR --test DIR); the default is the bundled London set, " +
+                                      (data_dir() / "london").string());
   return smile_pairs(FaceSet::load(dir), source);
 }
 
@@ -190,7 +189,7 @@ int cmd_eval(const Args& args) {
               "Measure smile transfer on real faces: predict each test subject's smile FCPs from its neutral "
               "FCPs with predictors trained on OTHER subjects, and compare with the real smile, each in its own "
               "face frame, in units of base.");
-  p.option("data", "DIR", std::string("face set in the London layout (fcp30.csv + images/); default ") + kDefaultData)
+  p.option("data", "DIR", "face set in the London layout (fcp30.csv + images/); default: the bundled London set (data/london)")
       .option("folds", "K", "cross-validation by subject with K folds (default 10)")
       .option("train", "DIR", "fixed split: train on this face set...")
       .option("test", "DIR", "...and test on this one (no subject may be in both)")
@@ -202,7 +201,7 @@ int cmd_eval(const Args& args) {
       .flag("compare-models", "instead: compare the model kinds on a training set (leave-one-out on the degree "
                               "samples, mixture paths happy->sad and happy->surprised)")
       .option("training", "SET", "training set for --compare-models (default: the bundled default set)")
-      .epilog("Examples:\n  mien eval --data ../shared/data/london --folds 10\n"
+      .epilog("Examples:\n  mien eval --data data/london --folds 10\n"
               "  mien eval --train setA --test setB --predictors none,paper\n  mien eval --compare-models");
   if (!p.parse(args)) return 0;
   if (p.has("compare-models")) return compare_models(p);
@@ -222,7 +221,7 @@ int cmd_eval(const Args& args) {
                 p.required("train").c_str(), test.size(), p.required("test").c_str(), source.c_str());
     results = evaluate_split(train, test, predictors);
   } else {
-    const std::string dir = p.value_or("data", kDefaultData);
+    const std::string dir = p.value_or("data", (data_dir() / "london").string());
     const int folds = p.int_value("folds", 10);
     if (folds < 2) throw UsageError("--folds must be at least 2 (cross-validation needs a part to test)");
     const auto pairs = load_pairs(dir, source);

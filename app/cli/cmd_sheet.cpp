@@ -16,6 +16,7 @@
 #include "mien/draw.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 #include "mien/model.h"
 #include "mien/paths.h"
 #include "mien/warp.h"
@@ -113,7 +114,7 @@ int cmd_sheet(const Args& args) {
   const Image& face = input.image;
   const Shape& neutral = input.points;
   const auto model = load_model(model_path);
-  const Mesh mesh = build_face_mesh(neutral, face.width, face.height);
+  const FaceRig rig = build_face_rig(neutral, face.width, face.height);
   const auto crop = face_crop(neutral, face);
 
   const auto rows = figure2_rows();
@@ -129,10 +130,10 @@ int cmd_sheet(const Args& args) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < rows[r].size(); ++c) {
       const Tile& t = rows[r][c];
-      const Shape expressive = model->synthesize(neutral, t.emotion);
-      const auto moved = moved_vertices(mesh, expressive);
-      folded += find_foldovers(mesh.triangles, mesh.vertices, moved).size();
-      Image warped = warp_on(backend, face, mesh.vertices, moved, mesh.triangles);
+      const SynthesizedFace synthesized = synthesize_face(rig, *model, t.emotion);
+      const Shape& expressive = synthesized.points;
+      folded += synthesized.foldovers.size();
+      Image warped = render_on(backend, face, rig, synthesized);
       if (p.has("points"))
         for (Vec2 q : expressive) draw::disc(warped, q, 2.0, draw::kYellow);
       const int x = pad + static_cast<int>(c) * (tile + pad);

@@ -8,11 +8,13 @@
 #include "cli/cli.h"
 #include "cli/common.h"
 #include "mien/annotation.h"
+#include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 #include "mien/model.h"
 #include "mien/paths.h"
+#include "mien/synthesis.h"
 
 namespace mien::cli {
 
@@ -42,10 +44,10 @@ int cmd_synth(const Args& args) {
   const std::string& face_path = input.files.image;
   const auto model = load_model(model_path);
 
-  const Shape expressive = model->synthesize(neutral, emotion);
-  const Mesh mesh = build_face_mesh(neutral, face.width, face.height);
-  const std::vector<Vec2> moved = moved_vertices(mesh, expressive);
-  const auto folds = find_foldovers(mesh.triangles, mesh.vertices, moved);
+  const FaceRig rig = build_face_rig(neutral, face.width, face.height);
+  const SynthesizedFace synthesized = synthesize_face(rig, *model, emotion);
+  const Shape& expressive = synthesized.points;
+  const auto& folds = synthesized.foldovers;
   if (!folds.empty())
     std::fprintf(stderr,
                  "mien synth: warning: %zu triangle(s) fold over at this expression (points pass each "
@@ -53,7 +55,7 @@ int cmd_synth(const Args& args) {
                  folds.size());
 
   Backend used = Backend::cpu;
-  const Image result = warp_on(backend, face, mesh.vertices, moved, mesh.triangles, &used);
+  const Image result = render_on(backend, face, rig, synthesized, &used);
   // The points first: if they cannot be written (unwritable folder, non-finite
   // coordinates), no PNG is left behind either.
   if (const auto pts = p.value("points-out")) {
@@ -69,9 +71,7 @@ int cmd_synth(const Args& args) {
     throw;
   }
 
-  double max_move = 0;
-  for (std::size_t i = 0; i < neutral.size(); ++i)
-    max_move = std::max(max_move, std::hypot(expressive[i].x - neutral[i].x, expressive[i].y - neutral[i].y));
+  const double max_move = synthesized.largest_move_px;
   std::printf("wrote %s (%dx%d, %s, model %s, emotion %s, largest FCP move %.2f px)\n", out.c_str(),
               result.width, result.height, used == Backend::gl ? "gl" : "cpu", model->kind().c_str(),
               format_emotion(emotion).c_str(), max_move);

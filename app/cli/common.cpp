@@ -34,6 +34,13 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
   return warp_image(source, from, to, triangles);
 }
 
+Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const SynthesizedFace& face,
+                Backend* used) {
+  Image out = warp_on(backend, photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, used);
+  composite_layer(out, mouth_interior_layer(photo, rig, face));
+  return out;
+}
+
 FaceFiles face_files(const ArgParser& parser) {
   if (parser.has("face") && !parser.has("fcp"))
     throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");

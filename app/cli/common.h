@@ -8,6 +8,7 @@
 
 #include "mien/image.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 #include "mien/types.h"
 
 namespace mien::cli {
@@ -51,6 +52,11 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
               const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
               Backend* used = nullptr);
 
+/// render_face on the chosen backend, with warp_on's fallback: the rig's mesh warped,
+/// then the mouth layer composited over it.
+Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const SynthesizedFace& face,
+                Backend* used = nullptr);
+
 /// Checks the points lie within the image (a face's FCPs: `margin_fraction` 0.02 of the
 /// image size) or within a generous margin of it (a bare warp's points: 0.5), so a
 /// swapped or wrong annotation file is caught with a message rather than warped into
@@ -68,10 +74,5 @@ void require_point_extension(const std::string& path, const std::string& option)
 /// FileError naming the file and both indices when two points coincide (within 1e-6
 /// px): a mesh over them would have a collapsed triangle and tear the image.
 void check_distinct_points(const Shape& points, const std::string& points_path);
-
-/// Sliders beyond this range are refused: the models are trained on [0, 1] and
-/// extrapolate sensibly a little past it, not to 1e10.
-inline constexpr double kEmotionMin = -1.0;
-inline constexpr double kEmotionMax = 2.0;
 
 }  // namespace mien::cli

@@ -48,15 +48,13 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
   try {
     if (new_mesh) {
       mesh_valid_ = false;
-      mesh_ = build_face_mesh(neutral, face.image.width, face.image.height);
-      renderer.set_mesh(mesh_.vertices, mesh_.triangles);
+      rig_ = build_face_rig(neutral, face.image.width, face.image.height);
+      renderer.set_mesh(rig_.mesh.vertices, rig_.mesh.triangles);
       mesh_neutral_ = neutral;
       mesh_valid_ = true;
     }
-    synthesized_ = model.model->synthesize(neutral, emotion);
-    moved_ = moved_vertices(mesh_, synthesized_);
-    foldovers_ = find_foldovers(mesh_.triangles, mesh_.vertices, moved_);
-    renderer.set_destination(moved_);
+    face_ = synthesize_face(rig_, *model.model, emotion);
+    renderer.set_destination(face_.moved);
     renderer.render();
     if (finish) renderer.finish();
   } catch (const std::exception& e) {

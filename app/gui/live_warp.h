@@ -11,6 +11,7 @@
 #include "gl/warp_renderer.h"
 #include "gui/app_state.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 
 namespace mien::gui {
 
@@ -29,10 +30,12 @@ class LiveWarp {
   /// Forces a rebuild on the next update (e.g. a new GL renderer).
   void invalidate() { valid_ = false; image_revision_ = -1; }
 
-  const Shape& synthesized() const { return synthesized_; }
-  const Mesh& mesh() const { return mesh_; }
-  const std::vector<Vec2>& moved() const { return moved_; }
-  const std::vector<int>& foldovers() const { return foldovers_; }
+  const Shape& synthesized() const { return face_.points; }
+  const FaceRig& rig() const { return rig_; }
+  const Mesh& mesh() const { return rig_.mesh; }
+  const std::vector<Vec2>& moved() const { return face_.moved; }
+  const std::vector<int>& foldovers() const { return face_.foldovers; }
+  const SynthesizedFace& face() const { return face_; }
   const std::string& problem() const { return problem_; }
   double warp_ms() const { return warp_ms_; }
   bool warped_this_frame() const { return warped_this_frame_; }
@@ -44,10 +47,8 @@ class LiveWarp {
   EmotionVector emotion_{};
   bool valid_ = false;
   bool mesh_valid_ = false;
-  Shape synthesized_;
-  Mesh mesh_;
-  std::vector<Vec2> moved_;
-  std::vector<int> foldovers_;
+  FaceRig rig_;
+  SynthesizedFace face_;
   std::string problem_;
   double warp_ms_ = 0.0;
   bool warped_this_frame_ = false;

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "cli/common.h"
+#include "mien/emotion.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
 #include "gui/presets.h"
@@ -185,7 +186,7 @@ void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
     ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
     // Ctrl+click lets a user type any value; keep it within what the CLI accepts too.
-    s.edit.mix[i] = std::clamp(s.edit.mix[i], cli::kEmotionMin, cli::kEmotionMax);
+    s.edit.mix[i] = std::clamp(s.edit.mix[i], kEmotionRange.min, kEmotionRange.max);
     app.undo_guard("slider " + name);
     app.layout.item(layout_prefix + name);
   }

@@ -57,6 +57,23 @@ fs::path asset_dir() {
 
 fs::path asset_path(const std::string& relative) { return asset_dir() / relative; }
 
+fs::path data_dir() {
+  std::error_code ec;
+  if (const char* env = std::getenv("MIEN_DATA"); env && *env) return fs::path(env);
+#ifdef MIEN_DEFAULT_DATA_DIR
+  if (fs::is_directory(MIEN_DEFAULT_DATA_DIR, ec)) return fs::path(MIEN_DEFAULT_DATA_DIR);
+#endif
+  if (fs::path exe = fs::read_symlink("/proc/self/exe", ec); !ec) {
+    const fs::path rel = (exe.parent_path() / ".." / "share" / "mien" / "data").lexically_normal();
+    if (fs::is_directory(rel, ec)) return rel;
+  }
+#ifdef MIEN_DEFAULT_DATA_DIR
+  return fs::path(MIEN_DEFAULT_DATA_DIR);
+#else
+  return fs::path("data");
+#endif
+}
+
 const char* version_string() {
 #ifdef MIEN_VERSION_STRING
   return MIEN_VERSION_STRING;

@@ -117,7 +117,7 @@ convert_round_trip)
   if [ -d "$SHARED_DATA/london/tem" ]; then
     expect 0 "$MIEN" convert "$SHARED_DATA/london/tem/001_neutral.tem" "$work/001.json"; contains "30 points"
   else
-    echo "note: ../shared/data absent, the FRL-189 .tem case was not run"
+    echo "note: data/ absent, the FRL-189 .tem case was not run"
   fi ;;
 train_models)
   expect 0 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn1 --sigma 0.5 -o "$work/rbn1.json"
@@ -143,7 +143,7 @@ sheet_and_eval)
     expect 0 "$MIEN" eval --data "$SHARED_DATA/london" --folds 5 --predictors none,paper
     contains "predictor=none subjects=69"; contains "predictor=paper subjects=69"
   else
-    echo "note: ../shared/data absent, eval on the London set was not run"
+    echo "note: data/ absent, eval on the London set was not run"
   fi ;;
 *)
   echo "unknown case $case_name"; exit 2 ;;

@@ -1,4 +1,4 @@
-// The FCP30 schema file against ../shared/docs/fcp30.md, and the loader's errors.
+// The FCP30 schema file against docs/fcp30.md, and the loader's errors.
 #include <algorithm>
 #include <fstream>
 

@@ -32,4 +32,11 @@ class DataError : public Error {
   using Error::Error;
 };
 
+/// A request is malformed: an option, a slider value or a name that is not one of the
+/// valid ones. Front ends treat it as bad usage (the CLI exits 2, the app shows it).
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace mien

@@ -1,5 +1,5 @@
 #pragma once
-// Face sets in the London layout (../shared/data/london, ../shared/data/lisa):
+// Face sets in the London layout (data/london, data/lisa):
 //   <dir>/fcp30.csv            subject,expression,source,x0,y0,...,x29,y29 (pixels)
 //   <dir>/images/<subject>_<expression>.jpg
 // Several sources ("dlib", "human", "faceplusplus") may annotate the same image.

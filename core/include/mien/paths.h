@@ -13,6 +13,12 @@ std::filesystem::path asset_dir();
 /// asset_dir() / relative, without checking that the file exists.
 std::filesystem::path asset_path(const std::string& relative);
 
+/// The bundled real-face sets (data/london, data/lisa: CC BY 4.0, see their
+/// ATTRIBUTION.md). Order: the MIEN_DATA environment variable, then the source tree's
+/// data/ (compiled in), then ../share/mien/data next to the executable. Returns the
+/// first that exists, else the compiled-in path (callers name it in their message).
+std::filesystem::path data_dir();
+
 /// "0.1.0"
 const char* version_string();
 

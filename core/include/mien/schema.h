@@ -1,6 +1,6 @@
 #pragma once
 // The landmark schema (FCP30), loaded from assets/fcp30.json, never hard-coded.
-// See ../shared/docs/fcp30.md: order, names, groups, the face-frame points and the
+// See docs/fcp30.md: order, names, groups, the face-frame points and the
 // iBUG-68 / FRL-189 mapping tables all come from that one file.
 
 #include <filesystem>

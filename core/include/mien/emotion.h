@@ -1,0 +1,36 @@
+#pragma once
+// The emotion sliders' one rule, shared by the CLI (--emotion), the app's sliders and
+// its --exec scripts: which values are offered, and how a typed value is read.
+
+#include <string>
+#include <string_view>
+
+#include "mien/types.h"
+
+namespace mien {
+
+/// The range every front end offers for each slider. The models are trained on [0, 1]
+/// (0 = neutral, 1 = the expression's apex); past 1 they extrapolate, and the range
+/// ends where the synthesized faces stop being plausible (see docs/evaluation.md).
+struct EmotionRange {
+  double min;
+  double max;
+};
+inline constexpr EmotionRange kEmotionRange{-1.0, 2.0};
+
+/// True when every value lies in kEmotionRange.
+bool in_emotion_range(const EmotionVector& emotion);
+
+/// Each value clamped into kEmotionRange (a slider's drag).
+EmotionVector clamp_emotion(const EmotionVector& emotion);
+
+/// One slider value from text: decimal only (no hex, no spaces), finite, inside
+/// kEmotionRange. `what` names it in the message ("happy"). UsageError otherwise.
+double parse_emotion_value(std::string_view text, std::string_view what);
+
+/// "happy=0.8,sad=0.2" (names in any order, each at most once, the rest 0) or six
+/// numbers in the paper's order; "" = all zero. UsageError naming the entry for
+/// anything else (unknown names, duplicates, empty entries, values out of range).
+EmotionVector parse_emotion(std::string_view text);
+
+}  // namespace mien

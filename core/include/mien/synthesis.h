@@ -1,0 +1,107 @@
+#pragma once
+// One entry point for the whole synthesis path, shared by every front end (mien synth,
+// sheet, batch, animate, the app's Mix and Teach views):
+//
+//   neutral FCPs + photo size --build_face_rig--> FaceRig        (once per face)
+//   FaceRig + model + emotion --synthesize_face--> SynthesizedFace (once per frame)
+//   photo + FaceRig + SynthesizedFace --render_face--> warped photo (CPU)
+//
+// A FaceRig holds what depends only on the neutral face: the warp mesh (the paper's
+// 90-triangle mesh, or the dense mesh of the smooth warp) with its vertices at their
+// neutral positions. A SynthesizedFace holds what one expression adds: the synthesized
+// FCPs, the mesh's moved vertices and the triangles that fold over. Both are plain data
+// in pixels, so the GL renderer draws the same triangles (app/gl) and tests can
+// inspect every step.
+//
+// The mouth interior (what shows between lips that part further than in the photo) is
+// a separate RGBA layer in destination pixels, composited over the warped photo, so
+// the CPU and the GPU paths draw the same layer.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mien/image.h"
+#include "mien/mesh.h"
+#include "mien/types.h"
+#include "mien/warp.h"
+
+namespace mien {
+
+class ExpressionModel;
+
+/// How the photo is deformed between the neutral and the synthesized FCPs.
+enum class WarpMode {
+  triangles,  ///< the paper's: one affine map per triangle of the FCP mesh
+  smooth,     ///< a smooth displacement field over a dense mesh (no creases)
+};
+
+/// "triangles" | "smooth".
+std::string_view warp_mode_name(WarpMode mode);
+/// DataError listing the valid names for anything else.
+WarpMode parse_warp_mode(std::string_view name);
+/// The mode front ends start in.
+inline constexpr WarpMode kDefaultWarpMode = WarpMode::triangles;
+
+struct SynthesisOptions {
+  WarpMode warp = kDefaultWarpMode;
+  /// Draw a mouth interior where the lips part further than in the neutral photo.
+  bool mouth_interior = true;
+};
+
+struct SmoothWarpRig;  // smooth_warp.h: the smooth mode's precomputed field
+
+/// What depends only on the neutral face: built once per face (and per option change).
+struct FaceRig {
+  Shape neutral;           ///< the neutral FCPs, pixels
+  int width = 0;           ///< photo size, pixels
+  int height = 0;
+  SynthesisOptions options;
+  Mesh mesh;               ///< the warp mesh, vertices at their neutral positions
+  /// Smooth mode only: the field that moves the dense mesh with the FCPs.
+  std::shared_ptr<const SmoothWarpRig> smooth;
+};
+
+/// The rig for a neutral face in a photo of `width` x `height` pixels. DataError (naming
+/// the problem) for a face build_face_mesh refuses (no points, non-finite coordinates).
+FaceRig build_face_rig(const Shape& neutral, int width, int height, const SynthesisOptions& options = {});
+
+/// One synthesized expression on a rig.
+struct SynthesizedFace {
+  Shape points;                 ///< the synthesized FCPs, pixels
+  std::vector<Vec2> moved;      ///< rig.mesh.vertices after the expression, pixels
+  std::vector<int> foldovers;   ///< indices into rig.mesh.triangles that fold over
+  double largest_move_px = 0;   ///< largest FCP move from the neutral, pixels
+};
+
+/// The model's expression for `emotion` on the rig's face (eqs. 5-8, then the mesh).
+SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion);
+
+/// The same for FCPs given directly (pixels, the rig's schema order), e.g. a real
+/// expressive annotation or an edited shape. DataError when the count differs.
+SynthesizedFace deform_face(const FaceRig& rig, const Shape& points);
+
+/// An RGBA image placed at (x, y) in destination pixels, composited "over" (straight
+/// alpha) by composite_layer and by the GL renderer alike.
+struct ImageLayer {
+  Image rgba;  ///< 4 channels; empty when there is nothing to draw
+  int x = 0;
+  int y = 0;
+  bool empty() const { return rgba.width == 0 || rgba.height == 0; }
+};
+
+/// The mouth interior to draw over the warped photo for this expression: empty when
+/// the rig's options disable it or the lips part no further than in the photo.
+ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
+
+/// destination = layer over destination, per channel
+/// round((src * a + dst * (255 - a)) / 255): what GL's blending gives an 8-bit target.
+/// The destination keeps its channel count (1 to 4); pixels outside it are skipped.
+void composite_layer(Image& destination, const ImageLayer& layer);
+
+/// The whole CPU rendering: the photo warped by the rig's mesh, then the mouth layer.
+Image render_face(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face,
+                  const WarpOptions& options = {});
+
+}  // namespace mien

@@ -1,0 +1,99 @@
+#include "mien/synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mien/error.h"
+#include "mien/model.h"
+
+namespace mien {
+
+std::string_view warp_mode_name(WarpMode mode) {
+  switch (mode) {
+    case WarpMode::triangles: return "triangles";
+    case WarpMode::smooth: return "smooth";
+  }
+  return "triangles";
+}
+
+WarpMode parse_warp_mode(std::string_view name) {
+  if (name == "triangles") return WarpMode::triangles;
+  if (name == "smooth") return WarpMode::smooth;
+  throw UsageError("warp mode '" + std::string(name) + "': expected triangles or smooth");
+}
+
+FaceRig build_face_rig(const Shape& neutral, int width, int height, const SynthesisOptions& options) {
+  FaceRig rig;
+  rig.neutral = neutral;
+  rig.width = width;
+  rig.height = height;
+  rig.options = options;
+  switch (options.warp) {
+    case WarpMode::triangles:
+      rig.mesh = build_face_mesh(neutral, width, height);
+      break;
+    case WarpMode::smooth:
+      throw DataError("the smooth warp is not available in this build yet: use --warp triangles");
+  }
+  return rig;
+}
+
+SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
+  if (points.size() != rig.neutral.size())
+    throw DataError("deform face: " + std::to_string(points.size()) + " points given for a face of " +
+                    std::to_string(rig.neutral.size()));
+  SynthesizedFace face;
+  face.points = points;
+  face.moved = moved_vertices(rig.mesh, points);
+  face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    face.largest_move_px = std::max(face.largest_move_px, glm::distance(points[i], rig.neutral[i]));
+  return face;
+}
+
+SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
+  return deform_face(rig, model.synthesize(rig.neutral, emotion));
+}
+
+ImageLayer mouth_interior_layer(const Image& /*neutral_photo*/, const FaceRig& rig, const SynthesizedFace& /*face*/) {
+  if (!rig.options.mouth_interior) return {};
+  return {};
+}
+
+void composite_layer(Image& destination, const ImageLayer& layer) {
+  if (layer.empty()) return;
+  const int channels = destination.channels;
+  const int colour = std::min(channels, 3);
+  for (int y = 0; y < layer.rgba.height; ++y) {
+    const int dy = layer.y + y;
+    if (dy < 0 || dy >= destination.height) continue;
+    for (int x = 0; x < layer.rgba.width; ++x) {
+      const int dx = layer.x + x;
+      if (dx < 0 || dx >= destination.width) continue;
+      const int a = layer.rgba.at(x, y, 3);
+      if (a == 0) continue;
+      if (channels == 1 || channels == 2) {
+        // Grey destination: the layer's luma (Rec. 601 weights, as a grey photo would have).
+        const int luma = static_cast<int>(std::lround(0.299 * layer.rgba.at(x, y, 0) + 0.587 * layer.rgba.at(x, y, 1) +
+                                                      0.114 * layer.rgba.at(x, y, 2)));
+        const int d = destination.at(dx, dy, 0);
+        destination.at(dx, dy, 0) = static_cast<std::uint8_t>((luma * a + d * (255 - a) + 127) / 255);
+        continue;
+      }
+      for (int c = 0; c < colour; ++c) {
+        const int s = layer.rgba.at(x, y, c);
+        const int d = destination.at(dx, dy, c);
+        destination.at(dx, dy, c) = static_cast<std::uint8_t>((s * a + d * (255 - a) + 127) / 255);
+      }
+    }
+  }
+}
+
+Image render_face(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face,
+                  const WarpOptions& options) {
+  Image out = warp_image(neutral_photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, options);
+  composite_layer(out, mouth_interior_layer(neutral_photo, rig, face));
+  return out;
+}
+
+}  // namespace mien

@@ -1,0 +1,85 @@
+// The one synthesis entry point (synthesis.h) and the emotion rule (emotion.h).
+#include <doctest/doctest.h>
+
+#include "core/synthetic_face.h"
+#include "mien/emotion.h"
+#include "mien/error.h"
+#include "mien/model.h"
+#include "mien/paths.h"
+#include "mien/synthesis.h"
+#include "test_common.h"
+
+using namespace mien;
+
+TEST_CASE("synthesis: deform_face is the paper's mesh with the given points moved") {
+  const Shape neutral = test::neutral_face(400, 400);
+  const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true});
+  const Mesh mesh = build_face_mesh(neutral, 400, 400);
+  REQUIRE(rig.mesh.triangles == mesh.triangles);
+  Shape moved_points = neutral;
+  moved_points[24].y += 7.0;  // the lower lip drops 7 px
+  const SynthesizedFace face = deform_face(rig, moved_points);
+  CHECK(face.moved == moved_vertices(mesh, moved_points));
+  CHECK(face.largest_move_px == doctest::Approx(7.0));
+  CHECK(face.foldovers.empty());
+  CHECK_THROWS_AS(deform_face(rig, Shape(29)), DataError);
+}
+
+TEST_CASE("synthesis: synthesize_face follows the model, and all sliders at zero move nothing") {
+  const auto model = load_model(asset_path("models/additive.json"));
+  const Shape neutral = test::neutral_face(500, 500);
+  const FaceRig rig = build_face_rig(neutral, 500, 500);
+  const SynthesizedFace still = synthesize_face(rig, *model, EmotionVector{});
+  CHECK(still.points == neutral);
+  CHECK(still.largest_move_px == 0.0);
+  const SynthesizedFace happy = synthesize_face(rig, *model, EmotionVector{1, 0, 0, 0, 0, 0});
+  CHECK(happy.points == model->synthesize(neutral, EmotionVector{1, 0, 0, 0, 0, 0}));
+  CHECK(happy.largest_move_px > 1.0);
+}
+
+TEST_CASE("synthesis: composite_layer blends straight alpha with GL's 8-bit rounding") {
+  Image dst(4, 2, 3, 100);
+  ImageLayer layer{Image(2, 1, 4, 0), 1, 1};
+  layer.rgba.at(0, 0, 0) = 200; layer.rgba.at(0, 0, 1) = 0; layer.rgba.at(0, 0, 2) = 255; layer.rgba.at(0, 0, 3) = 128;
+  layer.rgba.at(1, 0, 0) = 10;  layer.rgba.at(1, 0, 3) = 255;
+  composite_layer(dst, layer);
+  // (200*128 + 100*127 + 127) / 255 = 150.2 -> 150; (0*128 + 100*127 + 127)/255 = 50.3 -> 50
+  CHECK(dst.at(1, 1, 0) == 150);
+  CHECK(dst.at(1, 1, 1) == 50);
+  CHECK(dst.at(1, 1, 2) == 178);  // (255*128 + 12700 + 127) / 255 = 178.3
+  CHECK(dst.at(2, 1, 0) == 10);   // opaque: the layer's value exactly
+  CHECK(dst.at(0, 1, 0) == 100);  // outside the layer: untouched
+  CHECK(dst.at(1, 0, 0) == 100);
+  ImageLayer off_image{Image(3, 3, 4, 255), 3, 1};  // hangs over the right edge: clipped, no crash
+  composite_layer(dst, off_image);
+  CHECK(dst.at(3, 1, 0) == 255);
+}
+
+TEST_CASE("synthesis: warp modes by name") {
+  CHECK(parse_warp_mode("triangles") == WarpMode::triangles);
+  CHECK(parse_warp_mode("smooth") == WarpMode::smooth);
+  CHECK(warp_mode_name(WarpMode::smooth) == "smooth");
+  CHECK_THROWS_WITH_AS(parse_warp_mode("bilinear"), doctest::Contains("triangles or smooth"), UsageError);
+}
+
+TEST_CASE("emotion: one strict parser and one range for every front end") {
+  CHECK(parse_emotion("") == EmotionVector{});
+  CHECK(parse_emotion("sad=0.5,happy=1") == EmotionVector{1, 0.5, 0, 0, 0, 0});
+  CHECK(parse_emotion("0,0,0,0,1,0.25") == EmotionVector{0, 0, 0, 0, 1, 0.25});
+  CHECK_THROWS_WITH_AS(parse_emotion("joy=1"), doctest::Contains("unknown emotion 'joy'"), UsageError);
+  CHECK_THROWS_WITH_AS(parse_emotion("happy=abc"), doctest::Contains("expected a number"), UsageError);
+  CHECK_THROWS_WITH_AS(parse_emotion("happy=0x1"), doctest::Contains("expected a number"), UsageError);
+  CHECK_THROWS_WITH_AS(parse_emotion("happy=1,happy=0"), doctest::Contains("given twice"), UsageError);
+  CHECK_THROWS_WITH_AS(parse_emotion("happy=1,"), doctest::Contains("empty entry"), UsageError);
+  CHECK_THROWS_WITH_AS(parse_emotion("1,2,3"), doctest::Contains("six numbers"), UsageError);
+  CHECK_THROWS_AS(parse_emotion("happy=1e10"), UsageError);
+  CHECK_THROWS_AS(parse_emotion_value("nan", "happy"), UsageError);
+  const EmotionVector wild{1e10, -1e10, 0.5, 0, 0, std::nan("")};
+  const EmotionVector clamped = clamp_emotion(wild);
+  CHECK(clamped[0] == kEmotionRange.max);
+  CHECK(clamped[1] == kEmotionRange.min);
+  CHECK(clamped[2] == 0.5);
+  CHECK(clamped[5] == 0.0);
+  CHECK(in_emotion_range(clamped));
+  CHECK_FALSE(in_emotion_range(wild));
+}
