@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/defaults.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 #include "mien/synthesis.h"
@@ -13,10 +14,9 @@
 
 namespace mien::cli {
 
-/// Bundled defaults, relative to the asset directory (paths.h).
-inline constexpr const char* kDefaultFace = "faces/astronaut.png";
-inline constexpr const char* kDefaultFacePoints = "faces/astronaut.fcp.json";
-inline constexpr const char* kDefaultModel = "models/additive.json";
+using mien::kDefaultFace;        // mien/defaults.h
+using mien::kDefaultFacePoints;
+using mien::kDefaultModel;
 
 enum class Backend { cpu, gl };
 
