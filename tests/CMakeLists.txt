@@ -1,6 +1,7 @@
 # Test suites. Labels say what a test needs:
 #   core  pure C++ (no GL, no display)     gl   an OSMesa context (no display)
 #   cli   the mien executable end to end   gui  Xvfb + xdotool
+#   observer  tools/observer's recognisers judging mien's faces (Node; skipped without it)
 # Tests that read data/ print "SKIPPED: <reason>" and are reported as skipped
 # by CTest when it is absent (a user's fresh clone has no ../shared).
 find_package(doctest REQUIRED)
@@ -35,5 +36,6 @@ if(MIEN_BUILD_APP)
       ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
   endif()
   add_subdirectory(cli)
+  add_subdirectory(observer)
   add_subdirectory(gui)
 endif()
