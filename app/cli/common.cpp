@@ -19,11 +19,16 @@ Backend parse_backend(const std::string& name) {
   throw UsageError("--backend: expected 'cpu' or 'gl', got '" + name + "'");
 }
 
-Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& from,
-              const std::vector<Vec2>& to, const std::vector<Triangle>& triangles, Backend* used) {
+namespace {
+
+/// The warp (and, when given, the layer over it) on the chosen backend, with the
+/// GL-to-CPU fallback of warp_on.
+Image warp_with_layer(Backend backend, const Image& source, const std::vector<Vec2>& from,
+                      const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
+                      const ImageLayer& layer, Backend* used) {
   if (backend == Backend::gl) {
     try {
-      Image out = gl::warp_image_headless(source, from, to, triangles);
+      Image out = gl::warp_image_headless(source, from, to, triangles, layer);
       if (used) *used = Backend::gl;
       return out;
     } catch (const gl::GlUnavailable& e) {
@@ -31,14 +36,22 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
     }
   }
   if (used) *used = Backend::cpu;
-  return warp_image(source, from, to, triangles);
+  Image out = warp_image(source, from, to, triangles);
+  composite_layer(out, layer);
+  return out;
+}
+
+}  // namespace
+
+Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& from,
+              const std::vector<Vec2>& to, const std::vector<Triangle>& triangles, Backend* used) {
+  return warp_with_layer(backend, source, from, to, triangles, ImageLayer{}, used);
 }
 
 Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const SynthesizedFace& face,
                 Backend* used) {
-  Image out = warp_on(backend, photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, used);
-  composite_layer(out, mouth_interior_layer(photo, rig, face));
-  return out;
+  return warp_with_layer(backend, photo, rig.mesh.vertices, face.moved, rig.mesh.triangles,
+                         mouth_interior_layer(photo, rig, face), used);
 }
 
 FaceFiles face_files(const ArgParser& parser) {

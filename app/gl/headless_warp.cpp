@@ -42,11 +42,18 @@ Headless& headless() {
 
 Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,
                           const std::vector<Vec2>& to, const std::vector<Triangle>& triangles) {
+  return warp_image_headless(source, from, to, triangles, ImageLayer{});
+}
+
+Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,
+                          const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
+                          const ImageLayer& layer) {
   std::lock_guard<std::mutex> lock(headless_mutex);
   Headless& h = headless();
   h.renderer.set_source(source);
   h.renderer.set_mesh(from, triangles);
   h.renderer.set_destination(to);
+  h.renderer.set_layer(layer);
   h.renderer.render();
   return h.renderer.read_back();
 }

@@ -9,6 +9,7 @@
 #include "gl/gl_error.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 
 namespace mien::gl {
 
@@ -20,5 +21,12 @@ namespace mien::gl {
 /// app uses WarpRenderer::read_back() on its own context instead.
 Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,
                           const std::vector<Vec2>& to, const std::vector<Triangle>& triangles);
+
+/// The same with `layer` (e.g. mouth_interior_layer) drawn over the warp, as
+/// WarpRenderer::set_layer draws it: the GPU counterpart of warp_image followed by
+/// composite_layer (render_face on the GPU). An empty layer draws nothing.
+Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,
+                          const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
+                          const ImageLayer& layer);
 
 }  // namespace mien::gl

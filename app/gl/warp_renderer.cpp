@@ -90,7 +90,8 @@ GLsizeiptr bytes(std::size_t count, std::size_t size) {
 struct WarpRenderer::Impl {
   std::unique_ptr<ShaderProgram> warp;
   std::unique_ptr<ShaderProgram> show;
-  GLuint source_texture = 0, target_texture = 0;
+  std::unique_ptr<ShaderProgram> layer;  // the mouth interior over the warp
+  GLuint source_texture = 0, target_texture = 0, layer_texture = 0;
   GLuint source_framebuffer = 0, target_framebuffer = 0;  // source: read side of the copy
   GLuint mesh_vao = 0, destination_buffer = 0, source_buffer = 0, index_buffer = 0;
   GLuint quad_vao = 0, quad_buffer = 0;
@@ -100,6 +101,9 @@ struct WarpRenderer::Impl {
   std::vector<Triangle> triangles;
   std::size_t index_count = 0;          // of the moved triangles, drawn by render()
   bool have_destination = false;
+  int layer_x = 0, layer_y = 0, layer_width = 0, layer_height = 0;  // 0 x 0: no layer
+
+  void draw_layer() const;
 
   /// grey_channels 1 or 2: the texture is raw grey (+ alpha) and is shown as such.
   void draw_texture(GLuint texture, int grey_channels, const ViewTransform& view,
@@ -111,9 +115,11 @@ WarpRenderer::WarpRenderer() : impl_(std::make_unique<Impl>()) {
   m.warp = make_program("warp.vert", "warp.frag", {"u_image_to_ndc", "u_source", "u_source_size"});
   m.show = make_program("image.vert", "image.frag",
                         {"u_image_to_ndc", "u_image_size", "u_grey_channels", "u_image"});
+  m.layer = make_program("layer.vert", "layer.frag", {"u_image_to_ndc", "u_rect", "u_layer", "u_origin", "u_grey"});
 
   glGenTextures(1, &m.source_texture);
   glGenTextures(1, &m.target_texture);
+  glGenTextures(1, &m.layer_texture);
   glGenFramebuffers(1, &m.source_framebuffer);
   glGenFramebuffers(1, &m.target_framebuffer);
 
@@ -156,8 +162,8 @@ WarpRenderer::~WarpRenderer() {
   glDeleteBuffers(3, buffers);
   GLuint framebuffers[2] = {m.source_framebuffer, m.target_framebuffer};
   glDeleteFramebuffers(2, framebuffers);
-  GLuint textures[2] = {m.source_texture, m.target_texture};
-  glDeleteTextures(2, textures);
+  GLuint textures[3] = {m.source_texture, m.target_texture, m.layer_texture};
+  glDeleteTextures(3, textures);
 }
 
 void WarpRenderer::set_source(const Image& source) {
@@ -206,6 +212,35 @@ void WarpRenderer::set_source(const Image& source) {
   m.width = source.width;
   m.height = source.height;
   m.channels = source.channels;
+  m.layer_width = m.layer_height = 0;  // a layer belongs to one image
+}
+
+void WarpRenderer::set_layer(const ImageLayer& layer) {
+  Impl& m = *impl_;
+  if (layer.empty()) {
+    m.layer_width = m.layer_height = 0;
+    return;
+  }
+  assert(layer.rgba.channels == 4 && "a layer is RGBA");
+  assert(layer.rgba.pixels.size() == layer.rgba.stride() * static_cast<std::size_t>(layer.rgba.height));
+  GLint old_alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // RGBA rows are whole words
+  glBindTexture(GL_TEXTURE_2D, m.layer_texture);
+  if (layer.rgba.width == m.layer_width && layer.rgba.height == m.layer_height)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, layer.rgba.width, layer.rgba.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                    layer.rgba.pixels.data());
+  else
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, layer.rgba.width, layer.rgba.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 layer.rgba.pixels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
+  sampler_state(m.layer_texture, GL_NEAREST);  // texelFetch ignores it; set for completeness
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl("uploading the mouth-interior layer");
+  m.layer_x = layer.x;
+  m.layer_y = layer.y;
+  m.layer_width = layer.rgba.width;
+  m.layer_height = layer.rgba.height;
 }
 
 void WarpRenderer::set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles) {
@@ -290,6 +325,37 @@ void WarpRenderer::render() {
   glBindVertexArray(0);
   glUseProgram(0);
   check_gl("drawing the warp triangles");
+  if (m.layer_width > 0) m.draw_layer();
+}
+
+void WarpRenderer::Impl::draw_layer() const {
+  // Straight-alpha "over" on the colour channels only: the target's alpha (RGBA) or
+  // the grey+alpha image's alpha (green of an RG8 target) is kept, as on the CPU.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColorMask(GL_TRUE, channels == 2 ? GL_FALSE : GL_TRUE, GL_TRUE, GL_FALSE);
+  glUseProgram(layer->id());
+  glm::mat3 to_ndc(1.0f);
+  to_ndc[0][0] = 2.0f / static_cast<float>(width);
+  to_ndc[1][1] = 2.0f / static_cast<float>(height);
+  to_ndc[2][0] = -1.0f;
+  to_ndc[2][1] = -1.0f;
+  glUniformMatrix3fv(layer->uniform("u_image_to_ndc"), 1, GL_FALSE, &to_ndc[0][0]);
+  glUniform4f(layer->uniform("u_rect"), static_cast<float>(layer_x), static_cast<float>(layer_y),
+              static_cast<float>(layer_width), static_cast<float>(layer_height));
+  glUniform2i(layer->uniform("u_origin"), layer_x, layer_y);
+  glUniform1i(layer->uniform("u_grey"), channels <= 2 ? 1 : 0);
+  glUniform1i(layer->uniform("u_layer"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, layer_texture);
+  glBindSampler(0, 0);
+  glBindVertexArray(quad_vao);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_BLEND);
+  check_gl("drawing the mouth-interior layer");
 }
 
 void WarpRenderer::finish() const { glFinish(); }

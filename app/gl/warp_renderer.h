@@ -19,6 +19,7 @@
 //   warp.set_source(image);                  // once per image
 //   warp.set_mesh(mesh.vertices, mesh.triangles);   // once per neutral annotation
 //   warp.set_destination(expressive_vertices);      // per slider change
+//   warp.set_layer(mouth_interior_layer(photo, rig, face));  // per slider change (may be empty)
 //   warp.render();                           // into the offscreen target
 //   canvas.begin(); warp.draw_result(view); overlay.draw(scene, options, view); canvas.end();
 //   ImGui::Image((ImTextureID)(intptr_t)canvas.texture_id(), size, ImVec2(0, 1), ImVec2(1, 0));
@@ -34,6 +35,7 @@
 #include "gl/view_transform.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 
 namespace mien::gl {
 
@@ -60,8 +62,17 @@ class WarpRenderer {
   /// the position buffer and the list of moved triangles are updated. Call render().
   void set_destination(const std::vector<Vec2>& to);
 
+  /// An RGBA layer in destination pixels drawn over the warped triangles by render()
+  /// (the mouth interior, synthesis.h), blended as composite_layer blends it on the
+  /// CPU: straight alpha, a grey target gets the layer's luma, the target's own alpha
+  /// (or grey+alpha's alpha) is kept. An empty layer draws nothing (the default). The
+  /// layer is uploaded as a texture here; it may hang over the image's edges. Keeps
+  /// until the next set_layer or set_source.
+  void set_layer(const ImageLayer& layer);
+
   /// Draws: target = exact copy of the source, then every triangle with a moved vertex
-  /// (unmoved ones are the identity: the copy already holds them, as on the CPU). Needs
+  /// (unmoved ones are the identity: the copy already holds them, as on the CPU), then
+  /// the layer if one is set. Needs
   /// set_source, set_mesh and
   /// set_destination first (asserted). Does not wait for the GPU (read_back does;
   /// benchmarks call finish()). Restores the framebuffer binding and viewport it found.

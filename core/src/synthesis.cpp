@@ -5,6 +5,7 @@
 
 #include "mien/error.h"
 #include "mien/model.h"
+#include "mien/mouth_interior.h"
 
 namespace mien {
 
@@ -55,10 +56,27 @@ SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model
   return deform_face(rig, model.synthesize(rig.neutral, emotion));
 }
 
-ImageLayer mouth_interior_layer(const Image& /*neutral_photo*/, const FaceRig& rig, const SynthesizedFace& /*face*/) {
+ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
   if (!rig.options.mouth_interior) return {};
-  return {};
+  return draw_mouth_interior(neutral_photo, rig, face.points);
 }
+
+namespace {
+
+/// x * y / 255 rounded to nearest, exactly (x, y in 0..255).
+int mul_255(int x, int y) {
+  const int t = x * y + 128;
+  return (t + (t >> 8)) >> 8;
+}
+
+/// src over dst with alpha a, as llvmpipe blends an 8-bit target: each product rounded
+/// on its own (src * a / 255 and dst * (255 - a) / 255), then added. One rounding of the
+/// sum instead differs from it by a level on about one feathered pixel in five.
+std::uint8_t blend_over(int src, int dst, int a) {
+  return static_cast<std::uint8_t>(std::min(255, mul_255(src, a) + mul_255(dst, 255 - a)));
+}
+
+}  // namespace
 
 void composite_layer(Image& destination, const ImageLayer& layer) {
   if (layer.empty()) return;
@@ -77,13 +95,13 @@ void composite_layer(Image& destination, const ImageLayer& layer) {
         const int luma = static_cast<int>(std::lround(0.299 * layer.rgba.at(x, y, 0) + 0.587 * layer.rgba.at(x, y, 1) +
                                                       0.114 * layer.rgba.at(x, y, 2)));
         const int d = destination.at(dx, dy, 0);
-        destination.at(dx, dy, 0) = static_cast<std::uint8_t>((luma * a + d * (255 - a) + 127) / 255);
+        destination.at(dx, dy, 0) = blend_over(luma, d, a);
         continue;
       }
       for (int c = 0; c < colour; ++c) {
         const int s = layer.rgba.at(x, y, c);
         const int d = destination.at(dx, dy, c);
-        destination.at(dx, dy, c) = static_cast<std::uint8_t>((s * a + d * (255 - a) + 127) / 255);
+        destination.at(dx, dy, c) = blend_over(s, d, a);
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mien/image.h"
+#include "mien/schema.h"
 #include "mien/types.h"
 
 namespace mien::test {
@@ -70,6 +71,24 @@ inline Image test_picture(int width, int height, int channels, std::uint32_t see
             static_cast<std::uint8_t>(checker + gradient + noise);
       }
   return image;
+}
+
+/// An FCP30 face with the jaw dropped: the lower lip's points (outer and inner) move
+/// down the face by `fraction` of the mouth width (corner to corner), the mouth corners
+/// by a third of that, and the inner upper lip up by a tenth of it. An explicitly opened
+/// mouth for the mouth-interior tests and figures, whatever the model's prototypes do.
+inline Shape open_jaw(const Shape& neutral, double fraction) {
+  const Schema& s = Schema::fcp30();
+  const Vec2 left = neutral[s.index_of("mouth.L.corner")], right = neutral[s.index_of("mouth.R.corner")];
+  const Vec2 along = glm::normalize(right - left);
+  const Vec2 down{-along.y, along.x};
+  const double drop = fraction * glm::distance(left, right);
+  Shape out = neutral;
+  for (const char* name : {"lip.lower.L", "lip.lower.mid", "lip.lower.R", "lip.inner.lower"})
+    out[s.index_of(name)] += drop * down;
+  for (const char* name : {"mouth.L.corner", "mouth.R.corner"}) out[s.index_of(name)] += drop / 3 * down;
+  out[s.index_of("lip.inner.upper")] -= 0.1 * drop * down;
+  return out;
 }
 
 }  // namespace mien::test

@@ -43,10 +43,10 @@ TEST_CASE("synthesis: composite_layer blends straight alpha with GL's 8-bit roun
   layer.rgba.at(0, 0, 0) = 200; layer.rgba.at(0, 0, 1) = 0; layer.rgba.at(0, 0, 2) = 255; layer.rgba.at(0, 0, 3) = 128;
   layer.rgba.at(1, 0, 0) = 10;  layer.rgba.at(1, 0, 3) = 255;
   composite_layer(dst, layer);
-  // (200*128 + 100*127 + 127) / 255 = 150.2 -> 150; (0*128 + 100*127 + 127)/255 = 50.3 -> 50
+  // round(200*128/255) + round(100*127/255) = 100 + 50; round(0) + 50 = 50
   CHECK(dst.at(1, 1, 0) == 150);
   CHECK(dst.at(1, 1, 1) == 50);
-  CHECK(dst.at(1, 1, 2) == 178);  // (255*128 + 12700 + 127) / 255 = 178.3
+  CHECK(dst.at(1, 1, 2) == 178);  // 128 + 50
   CHECK(dst.at(2, 1, 0) == 10);   // opaque: the layer's value exactly
   CHECK(dst.at(0, 1, 0) == 100);  // outside the layer: untouched
   CHECK(dst.at(1, 0, 0) == 100);

@@ -96,7 +96,8 @@ struct ImageLayer {
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
 /// destination = layer over destination, per channel
-/// round((src * a + dst * (255 - a)) / 255): what GL's blending gives an 8-bit target.
+/// round(src * a / 255) + round(dst * (255 - a) / 255): what GL's blending (llvmpipe's,
+/// measured by tests/gl/test_gl_mouth.cpp) gives an 8-bit target.
 /// The destination keeps its channel count (1 to 4); pixels outside it are skipped.
 void composite_layer(Image& destination, const ImageLayer& layer);
 
