@@ -49,7 +49,7 @@ void BM_Rbn1TrainWithReport(benchmark::State& state) {
   // Plus the report: the exact 2-norm condition number (an SVD) and the training error.
   const auto& d = data();
   for (auto _ : state) {
-    mien::RbfTrainReport report;
+    mien::TrainReport report;
     auto net = mien::RbfNetwork::train(d.inputs, d.targets, 0.5, &report);
     benchmark::DoNotOptimize(net.weights().data());
     benchmark::DoNotOptimize(report.condition_number);
@@ -69,7 +69,7 @@ void BM_Rbn1TrainModel(benchmark::State& state) {
     samples.push_back(s);
   }
   mien::TrainOptions o;
-  o.kind = "rbn1";
+  o.kind = mien::model_kind::rbn1;
   for (auto _ : state) {
     auto r = mien::train_model(samples, o);
     benchmark::DoNotOptimize(r.model.get());

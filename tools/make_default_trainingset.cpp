@@ -244,7 +244,7 @@ int main(int argc, char** argv) {
     if (argc == 5) {
       const std::filesystem::path dir = argv[4];
       const auto samples = mien::read_training_set(out, schema).training_samples(schema);
-      for (const char* kind : {"rbn1", "rbn2"}) {
+      for (const char* kind : {mien::model_kind::rbn1, mien::model_kind::rbn2}) {
         mien::TrainOptions options;
         options.kind = kind;
         const auto r = mien::train_model(samples, options, "assets/training/default.json");

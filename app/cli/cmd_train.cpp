@@ -176,7 +176,7 @@ int cmd_train(const Args& args) {
     throw;
   }
 
-  const RbfTrainReport& r = result.report;
+  const TrainReport& r = result.report;
   std::printf("trained %s from %s: %zu samples (+ the neutral at the zero vector)\n", options.kind.c_str(),
               set_path.c_str(), result.samples);
   std::printf("training time: %.1f us (network solve), %.1f us in all%s\n", r.seconds * 1e6, total * 1e6,

@@ -41,8 +41,8 @@ int cmd_warp(const Args& args) {
   if (from.size() != to.size())
     throw FileError(to_path, "has " + std::to_string(to.size()) + " points but " + from_path + " has " +
                                  std::to_string(from.size()));
-  check_points_fit(from, image, from_path, 0.5);
-  check_points_fit(to, image, to_path, 0.5);
+  check_points_fit(from, image, from_path, kWarpMargin);
+  check_points_fit(to, image, to_path, kWarpMargin);
   check_distinct_points(from, from_path);
 
   std::vector<Vec2> from_vertices, to_vertices;

@@ -73,34 +73,14 @@ void require_point_extension(const std::string& path, const std::string& option)
     throw UsageError(option + " " + path + ": unknown point format '" + ext + "' (use .json, .pts or .tem)");
 }
 
-void check_distinct_points(const Shape& points, const std::string& points_path) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (std::size_t j = i + 1; j < points.size(); ++j)
-      if (std::abs(points[i].x - points[j].x) < 1e-6 && std::abs(points[i].y - points[j].y) < 1e-6)
-        throw FileError(points_path, "points " + std::to_string(i) + " and " + std::to_string(j) +
-                                         " coincide: a mesh over them would tear the image");
-}
-
 NeutralFace load_neutral_face(const ArgParser& parser, int channels) {
   NeutralFace face;
   face.files = face_files(parser);
   face.image = load_image(face.files.image, channels);
   face.points = read_fcp30(face.files.points);
   check_points_fit(face.points, face.image, face.files.points);
+  check_distinct_points(face.points, face.files.points);
   return face;
-}
-
-void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,
-                      double margin_fraction) {
-  const double margin = margin_fraction * std::max(image.width, image.height);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec2 p = points[i];
-    if (p.x < -margin || p.y < -margin || p.x > image.width + margin || p.y > image.height + margin)
-      throw FileError(points_path, "point " + std::to_string(i) + " (" + std::to_string(p.x) + ", " +
-                                       std::to_string(p.y) + ") lies outside the " +
-                                       std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                       " image: is this the annotation of another photo?");
-  }
 }
 
 }  // namespace mien::cli

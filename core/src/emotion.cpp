@@ -10,10 +10,12 @@
 
 namespace mien {
 
-bool in_emotion_range(const EmotionVector& emotion) {
+bool in_range(const EmotionVector& emotion, const EmotionRange& range) {
   return std::all_of(emotion.begin(), emotion.end(),
-                     [](double v) { return v >= kEmotionRange.min && v <= kEmotionRange.max; });
+                     [&](double v) { return std::isfinite(v) && v >= range.min && v <= range.max; });
 }
+
+bool in_emotion_range(const EmotionVector& emotion) { return in_range(emotion, kEmotionRange); }
 
 EmotionVector clamp_emotion(const EmotionVector& emotion) {
   EmotionVector out = emotion;

@@ -107,7 +107,7 @@ PredictorSpec paper_no_rotation_predictor() { return mean_pipeline("paper-no-rot
 PredictorSpec paper_no_scale_predictor() { return mean_pipeline("paper-no-scale", unscaled_frame, true); }
 PredictorSpec paper_no_standardize_predictor() { return mean_pipeline("paper-no-standardize", paper_frame, false); }
 
-bool is_degree_model(const std::string& kind) { return kind == "rbn1" || kind == "additive"; }
+bool is_degree_model(const std::string& kind) { return kind == model_kind::rbn1 || kind == model_kind::additive; }
 
 std::vector<TrainingSample> model_training_samples(const std::string& kind, const std::vector<SmilePair>& train,
                                                    const Schema& schema) {
@@ -127,7 +127,7 @@ std::shared_ptr<const ExpressionModel> train_for(const std::string& kind, bool a
                                                  const std::vector<SmilePair>& train, const Schema& schema) {
   TrainOptions options;
   options.kind = kind;
-  options.auto_sigma = auto_sigma && is_degree_model(kind) && kind != "additive";
+  options.auto_sigma = auto_sigma && is_degree_model(kind) && kind != model_kind::additive;
   TrainResult r = train_model(model_training_samples(kind, train, schema), options, "mien eval");
   return std::shared_ptr<const ExpressionModel>(std::move(r.model));
 }

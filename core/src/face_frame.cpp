@@ -1,13 +1,13 @@
 #include "mien/face_frame.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <string>
 
 #include <glm/geometric.hpp>
 
 #include "mien/error.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -95,7 +95,7 @@ std::vector<double> flatten(const Shape& s) {
 }
 
 Shape unflatten(const std::vector<double>& v) {
-  assert(v.size() % 2 == 0 && "unflatten: odd number of values");
+  MIEN_ASSERT_EQ(v.size() % 2, 0u, "unflatten: an even number of values");
   Shape s;
   s.reserve(v.size() / 2);
   for (std::size_t i = 0; i + 1 < v.size(); i += 2) s.emplace_back(v[i], v[i + 1]);
@@ -114,7 +114,7 @@ std::vector<double> normalized_displacement(const Shape& neutral_pixels, const S
 
 std::vector<double> displacement_in_frames(const FaceFrame& neutral_frame, const Shape& neutral_pixels,
                                            const FaceFrame& expressive_frame, const Shape& expressive_pixels) {
-  assert(neutral_pixels.size() == expressive_pixels.size());
+  MIEN_ASSERT_EQ(expressive_pixels.size(), neutral_pixels.size(), "displacement_in_frames: two shapes of one size");
   const Shape n = neutral_frame.to_normalized(neutral_pixels);
   const Shape e = expressive_frame.to_normalized(expressive_pixels);
   std::vector<double> d;

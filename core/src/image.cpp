@@ -1,6 +1,5 @@
 #include "mien/image.h"
 
-#include <cassert>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include "mien/error.h"
 #include "mien/paths.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -80,11 +80,11 @@ void append_bytes(void* context, void* data, int size) {
 Image::Image(int w, int h, int c, std::uint8_t fill)
     : width(w), height(h), channels(c),
       pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(c), fill) {
-  assert(w >= 0 && h >= 0 && c >= 1 && c <= 4);
+  MIEN_ASSERT(w >= 0 && h >= 0 && c >= 1 && c <= 4, "Image: size and 1 to 4 channels");
 }
 
 Image load_image(const std::filesystem::path& path, int channels) {
-  assert(channels >= 0 && channels <= 4);
+  MIEN_ASSERT(channels >= 0 && channels <= 4, "load_image: channels 0 (the file's) to 4");
   const std::string where = path.string();
   const std::string bytes = read_file(path);
   if (bytes.empty()) throw FileError(where, "file is empty");
@@ -133,7 +133,8 @@ void save_png(const std::filesystem::path& path, const Image& image) {
 }
 
 Image convert_channels(const Image& image, int channels) {
-  assert(channels >= 1 && channels <= 4 && image.channels >= 1 && image.channels <= 4);
+  MIEN_ASSERT(channels >= 1 && channels <= 4 && image.channels >= 1 && image.channels <= 4,
+              "convert_channels: 1 to 4 channels");
   if (channels == image.channels) return image;
   Image out(image.width, image.height, channels);
   const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);

@@ -1,7 +1,6 @@
 // Face and point meshes: landmarks plus fixed anchors, triangulated once.
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,6 +8,7 @@
 #include "mien/error.h"
 #include "mien/mesh.h"
 #include "mien/schema.h"
+#include "mien/assert.h"
 #include "mesh_constraints.h"
 
 namespace mien {
@@ -57,7 +57,7 @@ void check_landmarks(const Shape& landmarks, const char* what) {
 }  // namespace
 
 Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height, double ring_margin) {
-  assert(image_width > 0 && image_height > 0 && ring_margin >= 0.0);
+  MIEN_ASSERT(image_width > 0 && image_height > 0 && ring_margin >= 0.0, "face mesh: image size and ring margin");
   check_landmarks(landmarks, "face mesh");
   Mesh mesh;
   mesh.vertices = landmarks;
@@ -96,7 +96,7 @@ Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height, 
 }
 
 Mesh build_point_mesh(const Shape& points, int image_width, int image_height) {
-  assert(image_width > 0 && image_height > 0);
+  MIEN_ASSERT(image_width > 0 && image_height > 0, "point mesh: image size");
   check_landmarks(points, "point mesh");
   Mesh mesh;
   mesh.vertices = points;
@@ -108,7 +108,7 @@ Mesh build_point_mesh(const Shape& points, int image_width, int image_height) {
 }
 
 std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks) {
-  assert(landmarks.size() == mesh.landmark_count);
+  MIEN_ASSERT_EQ(landmarks.size(), mesh.landmark_count, "moved_vertices: one point per landmark of the mesh");
   std::vector<Vec2> out = mesh.vertices;
   std::copy(landmarks.begin(), landmarks.end(), out.begin());
   return out;
@@ -120,7 +120,7 @@ double signed_area(Vec2 a, Vec2 b, Vec2 c) {
 
 std::vector<int> find_foldovers(const std::vector<Triangle>& triangles, const std::vector<Vec2>& reference,
                                 const std::vector<Vec2>& moved) {
-  assert(reference.size() == moved.size());
+  MIEN_ASSERT_EQ(moved.size(), reference.size(), "find_foldovers: one moved vertex per reference vertex");
   std::vector<int> out;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const Triangle& tri = triangles[t];

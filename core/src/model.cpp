@@ -28,11 +28,11 @@ Shape ExpressionModel::synthesize(const Shape& neutral_pixels, const EmotionVect
   return out;
 }
 
-std::vector<std::string> model_kinds() { return {"rbn1", "rbn2", AdditiveModel::kKind}; }
+std::vector<std::string> model_kinds() { return {model_kind::rbn1, model_kind::rbn2, model_kind::additive}; }
 
 std::optional<double> paper_sigma(const std::string& kind) {
-  if (kind == "rbn1") return 0.5;  // Table 1 of the paper
-  if (kind == "rbn2") return 1.0;
+  if (kind == model_kind::rbn1) return 0.5;  // Table 1 of the paper
+  if (kind == model_kind::rbn2) return 1.0;
   return std::nullopt;
 }
 
@@ -48,8 +48,8 @@ std::string kind_list() {
 
 TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainOptions& options,
                         const std::string& provenance) {
-  if (options.kind == "rbn1" || options.kind == "rbn2") return RbfModel::train(samples, options, provenance);
-  if (options.kind == AdditiveModel::kKind) {
+  if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2) return RbfModel::train(samples, options, provenance);
+  if (options.kind == model_kind::additive) {
     // The additive model has its own sigma rule (model_additive.h); LOO is RBF-only.
     TrainResult r = AdditiveModel::train(samples, options.auto_sigma ? std::nullopt : options.sigma, provenance);
     if (options.auto_sigma) r.notes.push_back("automatic sigma applies to rbn1/rbn2 only; additive used its default");

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
+#include "mien/emotion.h"
 #include "mien/error.h"
 
 namespace mien {
@@ -166,10 +168,12 @@ TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std
                       " displacement values, expected " + std::to_string(model->output_size_));
     for (double v : s.displacement)
       if (!std::isfinite(v)) throw DataError("additive model: " + s.source + " has a non-finite displacement");
-    for (double v : s.emotion)
-      if (!std::isfinite(v) || v < 0.0)
-        throw DataError("additive model: " + s.source + " has emotion " + format_emotion(s.emotion) +
-                        " (sliders must be finite and >= 0)");
+    if (!in_range(s.emotion, kLabelRange)) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", kLabelRange.min, kLabelRange.max);
+      throw DataError("additive model: " + s.source + " has emotion " + format_emotion(s.emotion) +
+                      " (training labels must be finite and in " + range + ", mien/emotion.h)");
+    }
     if (auto [it, fresh] = seen.emplace(s.emotion, s.source); !fresh)
       throw DataError("additive model: " + s.source + " and " + it->second + " share the input " +
                       format_emotion(s.emotion));
@@ -211,7 +215,7 @@ TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std
   }
   model->finish_curves();
 
-  RbfTrainReport report;
+  TrainReport report;
   const auto k = static_cast<Eigen::Index>(mixed.size());
   model->mix_centres_.resize(k, static_cast<Eigen::Index>(kEmotionCount));
   model->mix_weights_.resize(k, static_cast<Eigen::Index>(model->output_size_));

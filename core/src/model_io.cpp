@@ -72,7 +72,7 @@ std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j) {
       throw DataError("\"schema\" is " + j["schema"].dump() + ", expected \"" + Schema::fcp30().name() + "\"");
     if (!j.contains("kind") || !j["kind"].is_string()) throw DataError("missing \"kind\"");
     const std::string kind = j["kind"].get<std::string>();
-    if (kind == "rbn1" || kind == "rbn2") return RbfModel::from_json(j);
+    if (kind == model_kind::rbn1 || kind == model_kind::rbn2) return RbfModel::from_json(j);
     if (kind == AdditiveModel::kKind) return AdditiveModel::from_json(j);
     throw DataError("unknown model kind \"" + kind + "\"");
   } catch (const nlohmann::json::exception& e) {

@@ -2,13 +2,13 @@
 #include "mien/model_rbf.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <ctime>
 #include <map>
 #include <sstream>
 
 #include "mien/error.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -30,12 +30,6 @@ bool is_full_single_emotion(const EmotionVector& e) {
     else if (v != 0.0) return false;
   }
   return ones == 1;
-}
-
-std::string origin_of(const std::string& source) {
-  if (source.find("(measured)") != std::string::npos) return "measured";
-  if (source.find("(authored)") != std::string::npos) return "authored";
-  return "annotated";
 }
 
 std::string iso_date_now() {
@@ -110,7 +104,7 @@ Eigen::MatrixXd matrix_field(const nlohmann::json& j, const char* name, Eigen::I
 TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const TrainOptions& options,
                             const std::string& provenance) {
   const std::string& kind = options.kind;
-  assert((kind == "rbn1" || kind == "rbn2") && "RbfModel::train: kind");
+  MIEN_ASSERT(kind == model_kind::rbn1 || kind == model_kind::rbn2, "RbfModel::train: kind " + kind);
   validate_samples(samples);
   TrainResult result;
 
@@ -129,7 +123,7 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
       result.notes.push_back(s.source + ": a neutral sample; the model adds its own at the zero vector");
       continue;
     }
-    if (kind == "rbn2" && !is_full_single_emotion(s.emotion)) {
+    if (kind == model_kind::rbn2 && !is_full_single_emotion(s.emotion)) {
       ++skipped;
       continue;
     }
@@ -140,7 +134,7 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
                            std::to_string(skipped) + " of " + std::to_string(samples.size()) + " samples");
   if (used.empty())
     throw DataError("model training (" + kind + "): no usable samples" +
-                    (kind == "rbn2" ? std::string(" (rbn2 needs samples with one emotion at 1 and the others at 0)")
+                    (kind == model_kind::rbn2 ? std::string(" (rbn2 needs samples with one emotion at 1 and the others at 0)")
                                     : std::string(" (every sample is neutral)")));
 
   std::vector<SampleGroup> groups = group_by_emotion(used);
@@ -165,7 +159,7 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
     for (std::size_t e = 0; e < kEmotionCount; ++e) inputs(i, static_cast<Eigen::Index>(e)) = g.emotion[e];
     for (const TrainingSample* s : g.members) {
       for (Eigen::Index k = 0; k < n; ++k) targets(i, k) += s->displacement[static_cast<std::size_t>(k)];
-      ++origins[origin_of(s->source)];
+      ++origins[s->origin];
     }
     targets.row(i) /= static_cast<double>(g.members.size());
     labels.push_back(format_emotion(g.emotion) + " [" +
@@ -251,7 +245,7 @@ void RbfModel::finish() {
 }
 
 void RbfModel::displacement(const EmotionVector& emotion, double* out) const {
-  assert(network_.input_size() == static_cast<Eigen::Index>(kEmotionCount) && "RbfModel: untrained");
+  MIEN_ASSERT_EQ(network_.input_size(), static_cast<Eigen::Index>(kEmotionCount), "RbfModel: trained on six sliders");
   network_.evaluate_into(emotion.data(), out);
   // Same evaluation as finish() at the zero vector, so there the difference is exactly 0.
   for (Eigen::Index k = 0; k < network_.output_size(); ++k)
@@ -298,7 +292,7 @@ nlohmann::json RbfModel::to_json() const {
 std::unique_ptr<RbfModel> RbfModel::from_json(const nlohmann::json& j) {
   auto model = std::make_unique<RbfModel>();
   model->kind_ = field(j, "kind").get<std::string>();
-  if (model->kind_ != "rbn1" && model->kind_ != "rbn2")
+  if (model->kind_ != model_kind::rbn1 && model->kind_ != model_kind::rbn2)
     throw DataError("\"kind\" is \"" + model->kind_ + "\", expected \"rbn1\" or \"rbn2\"");
   const nlohmann::json& sigma_json = field(j, "sigma");
   if (!sigma_json.is_number() || !std::isfinite(sigma_json.get<double>()) || sigma_json.get<double>() <= 0.0)

@@ -2,7 +2,6 @@
 #include "mien/rbf.h"
 
 #include <algorithm>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "mien/error.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -96,7 +96,7 @@ double condition_number_2norm(const Eigen::MatrixXd& a) {
 }
 
 RbfNetwork RbfNetwork::train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                             double sigma, RbfTrainReport* report) {
+                             double sigma, TrainReport* report) {
   const auto start = std::chrono::steady_clock::now();
   if (inputs.rows() == 0) throw DataError("RBF training needs at least one sample (got 0)");
   if (targets.rows() != inputs.rows())
@@ -213,12 +213,12 @@ void RbfNetwork::evaluate_into(const double* x, double* out) const {
 }
 
 Eigen::VectorXd RbfNetwork::basis(const Eigen::VectorXd& x) const {
-  assert(x.size() == input_size() && "RbfNetwork::basis: input size");
+  MIEN_ASSERT_EQ(x.size(), input_size(), "RbfNetwork::basis: input size");
   return normalized_gaussian_matrix(x.transpose(), centres_, sigmas_).row(0).transpose();
 }
 
 Eigen::VectorXd RbfNetwork::evaluate(const Eigen::VectorXd& x) const {
-  assert(x.size() == input_size() && "RbfNetwork::evaluate: input size");
+  MIEN_ASSERT_EQ(x.size(), input_size(), "RbfNetwork::evaluate: input size");
   Eigen::VectorXd out(output_size());
   evaluate_into(x.data(), out.data());
   return out;

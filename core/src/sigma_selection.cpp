@@ -71,7 +71,7 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
     score.sigma = lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1));
     score.loo_rms = std::numeric_limits<double>::infinity();
     try {
-      RbfTrainReport report;
+      TrainReport report;
       (void)RbfNetwork::train(inputs, targets, score.sigma, &report);
       score.condition_number = report.condition_number;
       score.condition_estimate = report.condition_estimate;

@@ -225,7 +225,7 @@ std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) 
       throw DataError(in_file + entry + ": displacement has " + std::to_string(d.displacement.size()) +
                       " values, expected " + std::to_string(2 * n));
     check_plausible(d.displacement, in_file + entry);
-    out.push_back({d.emotion, d.displacement, entry + " (" + d.origin + ")"});
+    out.push_back({d.emotion, d.displacement, entry + " (" + d.origin + ")", d.origin});
   }
   return out;
 }

@@ -19,7 +19,6 @@
 //  - a triangle whose vertices do not move is copied span by span.
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -34,6 +33,7 @@
 #endif
 
 #include "mien/warp.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -443,7 +443,7 @@ void warp_band(const Image& src, const std::vector<Vec2>& from, const std::vecto
     case 2: return warp_rows<2>(src, from, to, triangles, dst, row_begin, row_end);
     case 3: return warp_rows<3>(src, from, to, triangles, dst, row_begin, row_end);
     case 4: return warp_rows<4>(src, from, to, triangles, dst, row_begin, row_end);
-    default: assert(!"warp: channel count must be 1 to 4");
+    default: MIEN_ASSERT(false, "warp: channel count must be 1 to 4, got " + std::to_string(src.channels));
   }
 }
 
@@ -451,12 +451,13 @@ void warp_band(const Image& src, const std::vector<Vec2>& from, const std::vecto
 
 void warp_triangles(const Image& source, const std::vector<Vec2>& from, const std::vector<Vec2>& to,
                     const std::vector<Triangle>& triangles, Image& destination, const WarpOptions& options) {
-  assert(from.size() == to.size());
-  assert(destination.channels == source.channels && "warp: destination must have the source's channel count");
-  assert(!source.empty() && !destination.empty());
-  assert(&source != &destination && "warp: source and destination must be different images");
-  for ([[maybe_unused]] const Triangle& t : triangles)
-    assert(t[0] >= 0 && t[1] >= 0 && t[2] >= 0 && static_cast<std::size_t>(std::max({t[0], t[1], t[2]})) < from.size());
+  MIEN_ASSERT_EQ(to.size(), from.size(), "warp: one destination vertex per source vertex");
+  MIEN_ASSERT_EQ(destination.channels, source.channels, "warp: the destination has the source's channel count");
+  MIEN_ASSERT(!source.empty() && !destination.empty(), "warp: non-empty images");
+  MIEN_ASSERT(&source != &destination, "warp: source and destination must be different images");
+  for (const Triangle& t : triangles)
+    MIEN_ASSERT(t[0] >= 0 && t[1] >= 0 && t[2] >= 0 && static_cast<std::size_t>(std::max({t[0], t[1], t[2]})) < from.size(),
+                "warp: triangle vertex indices within the vertices");
 
   int threads = options.threads;
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -2,8 +2,9 @@
 # the real `mien` executable on the bundled assets.
 add_executable(mien_test_imgdiff imgdiff.cpp)
 target_link_libraries(mien_test_imgdiff PRIVATE mien_core)
+target_include_directories(mien_test_imgdiff PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # image_compare.h
 
-set(MIEN_CLI_CASES help usage_errors neutral_is_exact happy_moves_mouth gl_matches_cpu bad_input
+set(MIEN_CLI_CASES help usage_errors neutral_is_exact happy_moves_mouth gl_matches_cpu gl_errors bad_input
     warp_repeat convert_round_trip train_models detect_bundled sheet_and_eval)
 foreach(case IN LISTS MIEN_CLI_CASES)
   add_test(NAME "cli: ${case}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${case})

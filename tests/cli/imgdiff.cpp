@@ -12,6 +12,7 @@
 #include "mien/annotation.h"
 #include "mien/error.h"
 #include "mien/image.h"
+#include "image_compare.h"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -69,22 +70,11 @@ int main(int argc, char** argv) {
     const int iy0 = std::clamp(static_cast<int>(std::floor(y0)), 0, a.height);
     const int ix1 = std::clamp(static_cast<int>(std::ceil(x1)), 0, a.width);
     const int iy1 = std::clamp(static_cast<int>(std::ceil(y1)), 0, a.height);
-    int max_diff = 0;
-    double sum = 0;
-    long count = 0, differing = 0;
-    for (int y = iy0; y < iy1; ++y)
-      for (int x = ix0; x < ix1; ++x) {
-        bool any = false;
-        for (int c = 0; c < a.channels; ++c) {
-          const int d = std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c)));
-          max_diff = std::max(max_diff, d);
-          sum += d;
-          ++count;
-          any = any || d > 0;
-        }
-        differing += any;
-      }
-    const double mean = count ? sum / count : 0.0;
+    const mien::test::ImageDifference d = mien::test::compare_images(
+        a, b, [&](int x, int y) { return x >= ix0 && x < ix1 && y >= iy0 && y < iy1; });
+    const int max_diff = d.max;
+    const double mean = d.mean;
+    const auto differing = static_cast<long>(d.differing);
     std::printf("region=%d,%d,%d,%d max=%d mean=%.4f differing=%ld\n", ix0, iy0, ix1, iy1, max_diff, mean, differing);
     if (max_allowed >= 0 && max_diff > max_allowed) return 1;
     if (min_mean >= 0 && mean < min_mean) return 1;

@@ -14,7 +14,7 @@ using mien::test::random_matrix;
 
 using mien::DataError;
 using mien::RbfNetwork;
-using mien::RbfTrainReport;
+using mien::TrainReport;
 
 /// The paper's RBN1 inputs: 6 emotions x degrees 1.0 ... 0.6, plus mien's neutral
 /// sample at the zero vector (31 x 6).
@@ -45,7 +45,7 @@ TEST_CASE("rbf: a two-centre network matches the hand computation") {
   x << 0.0, 1.0;
   Eigen::MatrixXd f(2, 1);
   f << 1.0, 3.0;
-  RbfTrainReport report;
+  TrainReport report;
   const RbfNetwork net = RbfNetwork::train(x, f, 1.0, &report);
 
   const Eigen::MatrixXd a = mien::normalized_gaussian_matrix(x, x, net.sigmas());
@@ -73,7 +73,7 @@ TEST_CASE("rbf: a two-centre network matches the hand computation") {
 TEST_CASE("rbf: reproduces every training sample of a well-conditioned random set to 1e-9") {
   const Eigen::MatrixXd x = random_matrix(31, 6, 7);
   const Eigen::MatrixXd f = 3.0 * random_matrix(31, 60, 8);
-  RbfTrainReport report;
+  TrainReport report;
   const RbfNetwork net = RbfNetwork::train(x, f, 0.5, &report);
   double worst = 0.0;
   for (Eigen::Index i = 0; i < x.rows(); ++i)
@@ -94,7 +94,7 @@ TEST_CASE("rbf: on the paper's RBN1 layout (sigma 0.5) training samples come bac
   const Eigen::MatrixXd x = rbn1_inputs();
   Eigen::MatrixXd f = 3.0 * random_matrix(31, 60, 9);
   f.row(30).setZero();  // neutral
-  RbfTrainReport report;
+  TrainReport report;
   const RbfNetwork net = RbfNetwork::train(x, f, 0.5, &report);
   MESSAGE("RBN1 layout, sigma 0.5: cond(A) = " << report.condition_number
           << ", max training error = " << report.max_training_error);
@@ -116,7 +116,7 @@ TEST_CASE("rbf: on the paper's RBN1 layout (sigma 0.5) training samples come bac
       }
       smooth(i, k) = v;
     }
-  RbfTrainReport smooth_report;
+  TrainReport smooth_report;
   const RbfNetwork smooth_net = RbfNetwork::train(x, smooth, 0.5, &smooth_report);
   double smooth_worst = 0.0;
   for (Eigen::Index i = 0; i < x.rows(); ++i)

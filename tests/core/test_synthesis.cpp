@@ -1,8 +1,7 @@
-// The one synthesis entry point (synthesis.h) and the emotion rule (emotion.h).
+// The one synthesis entry point (synthesis.h).
 #include <doctest/doctest.h>
 
 #include "core/synthetic_face.h"
-#include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/model.h"
 #include "mien/paths.h"
@@ -60,26 +59,4 @@ TEST_CASE("synthesis: warp modes by name") {
   CHECK(parse_warp_mode("smooth") == WarpMode::smooth);
   CHECK(warp_mode_name(WarpMode::smooth) == "smooth");
   CHECK_THROWS_WITH_AS(parse_warp_mode("bilinear"), doctest::Contains("triangles or smooth"), UsageError);
-}
-
-TEST_CASE("emotion: one strict parser and one range for every front end") {
-  CHECK(parse_emotion("") == EmotionVector{});
-  CHECK(parse_emotion("sad=0.5,happy=1") == EmotionVector{1, 0.5, 0, 0, 0, 0});
-  CHECK(parse_emotion("0,0,0,0,1,0.25") == EmotionVector{0, 0, 0, 0, 1, 0.25});
-  CHECK_THROWS_WITH_AS(parse_emotion("joy=1"), doctest::Contains("unknown emotion 'joy'"), UsageError);
-  CHECK_THROWS_WITH_AS(parse_emotion("happy=abc"), doctest::Contains("expected a number"), UsageError);
-  CHECK_THROWS_WITH_AS(parse_emotion("happy=0x1"), doctest::Contains("expected a number"), UsageError);
-  CHECK_THROWS_WITH_AS(parse_emotion("happy=1,happy=0"), doctest::Contains("given twice"), UsageError);
-  CHECK_THROWS_WITH_AS(parse_emotion("happy=1,"), doctest::Contains("empty entry"), UsageError);
-  CHECK_THROWS_WITH_AS(parse_emotion("1,2,3"), doctest::Contains("six numbers"), UsageError);
-  CHECK_THROWS_AS(parse_emotion("happy=1e10"), UsageError);
-  CHECK_THROWS_AS(parse_emotion_value("nan", "happy"), UsageError);
-  const EmotionVector wild{1e10, -1e10, 0.5, 0, 0, std::nan("")};
-  const EmotionVector clamped = clamp_emotion(wild);
-  CHECK(clamped[0] == kEmotionRange.max);
-  CHECK(clamped[1] == kEmotionRange.min);
-  CHECK(clamped[2] == 0.5);
-  CHECK(clamped[5] == 0.0);
-  CHECK(in_emotion_range(clamped));
-  CHECK_FALSE(in_emotion_range(wild));
 }

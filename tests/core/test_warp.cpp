@@ -9,6 +9,7 @@
 
 #include "mien/mesh.h"
 #include "mien/warp.h"
+#include "image_compare.h"
 #include "test_common.h"
 #include "core/synthetic_face.h"
 
@@ -65,23 +66,10 @@ Image reference_warp(const Image& src, const std::vector<Vec2>& from, const std:
   return dst;
 }
 
-struct Difference {
-  double psnr = INFINITY;
-  int max = 0;
-};
-
-Difference compare(const Image& a, const Image& b) {
+/// PSNR and largest difference against a reference (the tests' one comparer).
+mien::test::ImageDifference compare(const Image& a, const Image& b) {
   REQUIRE(a.pixels.size() == b.pixels.size());
-  double sum = 0;
-  Difference d;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    const int e = std::abs(int(a.pixels[i]) - int(b.pixels[i]));
-    d.max = std::max(d.max, e);
-    sum += double(e) * e;
-  }
-  const double mse = sum / static_cast<double>(a.pixels.size());
-  if (mse > 0) d.psnr = 10 * std::log10(255.0 * 255.0 / mse);
-  return d;
+  return mien::test::compare_images(a, b);
 }
 
 /// How many triangles wrote each pixel.
@@ -233,7 +221,7 @@ TEST_CASE("warp: quality against a double-precision reference warp") {
   const mien::Mesh mesh = mien::build_face_mesh(mien::test::neutral_face(w, h), w, h);
   SUBCASE("a strong smile") {
     const auto to = smile_vertices(mesh, w, h, 2.5);
-    const Difference d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
+    const auto d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
                                  reference_warp(src, mesh.vertices, to, mesh.triangles));
     MESSAGE("smile: PSNR " << d.psnr << " dB, max " << d.max);
     CHECK(d.psnr >= 60.0);
@@ -244,7 +232,7 @@ TEST_CASE("warp: quality against a double-precision reference warp") {
     std::uniform_real_distribution<double> jitter(-12.0, 12.0);
     std::vector<Vec2> to = mesh.vertices;
     for (Vec2& p : to) p += Vec2{jitter(rng), jitter(rng)};
-    const Difference d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
+    const auto d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
                                  reference_warp(src, mesh.vertices, to, mesh.triangles));
     MESSAGE("random: PSNR " << d.psnr << " dB, max " << d.max);
     CHECK(d.psnr >= 60.0);
@@ -254,7 +242,7 @@ TEST_CASE("warp: quality against a double-precision reference warp") {
     std::vector<Vec2> to;
     for (const Vec2& p : mesh.vertices)
       to.push_back({256 + 0.55 * (p.x - 256) - 0.21 * (p.y - 256), 256 + 0.21 * (p.x - 256) + 0.55 * (p.y - 256)});
-    const Difference d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
+    const auto d = compare(mien::warp_image(src, mesh.vertices, to, mesh.triangles),
                                  reference_warp(src, mesh.vertices, to, mesh.triangles));
     MESSAGE("rotation: PSNR " << d.psnr << " dB, max " << d.max);
     CHECK(d.psnr >= 60.0);

@@ -18,10 +18,18 @@ struct EmotionRange {
 };
 inline constexpr EmotionRange kEmotionRange{-1.0, 2.0};
 
+/// The range a training label may take: kEmotionRange from the neutral face upwards.
+/// A label says how much of an expression a photo shows, so it starts at 0; the
+/// sliders' negative values are extrapolation at synthesis, never a training target.
+inline constexpr EmotionRange kLabelRange{0.0, kEmotionRange.max};
+
+/// True when every value is finite and lies in `range`.
+bool in_range(const EmotionVector& emotion, const EmotionRange& range);
+
 /// True when every value lies in kEmotionRange.
 bool in_emotion_range(const EmotionVector& emotion);
 
-/// Each value clamped into kEmotionRange (a slider's drag).
+/// Each value clamped into kEmotionRange (a slider's drag); a non-finite value becomes 0.
 EmotionVector clamp_emotion(const EmotionVector& emotion);
 
 /// One slider value from text: decimal only (no hex, no spaces), finite, inside

@@ -1,6 +1,6 @@
 #pragma once
 // Smile transfer on real faces: how well does a predictor turn a person's neutral FCPs
-// into that person's real smile? (issue 5, docs/evaluation.md)
+// into that person's real smile? (docs/evaluation.md has the results and the method)
 //
 // A predictor is trained on OTHER subjects' (neutral, smile) pairs and then, for a test
 // subject, maps the neutral shape (pixels of the neutral photo) to a predicted smile

@@ -43,6 +43,7 @@ struct FaceFrame {
 
 /// Flattens a shape to (x0, y0, x1, y1, ...): the layout of the paper's 60-vector.
 std::vector<double> flatten(const Shape& s);
+/// The inverse of flatten; an even number of values (asserted).
 Shape unflatten(const std::vector<double>& v);
 
 /// The paper's steps per expressive/neutral pair: both normalized in their *own* frame,
@@ -53,15 +54,16 @@ std::vector<double> normalized_displacement(const Shape& neutral_pixels,
                                             const Shape& expressive_pixels,
                                             const Schema& schema = Schema::fcp30());
 
+/// normalized_displacement with each face normalized in the frame given for it (the
+/// evaluation's ablations pass frames without rotation or scale). The shapes must have
+/// equal sizes (asserted).
+std::vector<double> displacement_in_frames(const FaceFrame& neutral_frame, const Shape& neutral_pixels,
+                                           const FaceFrame& expressive_frame, const Shape& expressive_pixels);
+
 /// Eqs. 5-8: add a normalized displacement (already de-standardized) to the neutral
 /// face's normalized coordinates, de-normalize with the neutral face's frame. Pixels.
 /// Commutes with similarity transforms of the neutral face (rotation, scale, shift).
 /// DataError for a wrong size, a non-finite value or a degenerate neutral frame.
-/// The same, with each face normalized in the frame given for it (the evaluation's
-/// ablations pass frames without rotation or scale). Shapes must have equal sizes.
-std::vector<double> displacement_in_frames(const FaceFrame& neutral_frame, const Shape& neutral_pixels,
-                                           const FaceFrame& expressive_frame, const Shape& expressive_pixels);
-
 Shape apply_normalized_displacement(const Shape& neutral_pixels,
                                     const std::vector<double>& displacement,
                                     const Schema& schema = Schema::fcp30());

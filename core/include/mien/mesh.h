@@ -1,6 +1,6 @@
 #pragma once
 // The warp mesh: one triangulation made on the neutral face, reused for the
-// expressive face (design.md, "One topology").
+// expressive face (docs/design-notes.md, "Conventions that decide correctness": one topology).
 //
 // Vertices = the landmarks first (in schema order), then fixed anchors: a ring around
 // the face (so the deformation stays on the face) and points on the image border (so

@@ -33,11 +33,19 @@
 
 namespace mien {
 
+/// The model kinds, as model files, `mien train --kind` and the app's Train view name
+/// them. Code compares against these, never against the spelled-out names.
+namespace model_kind {
+inline constexpr const char* rbn1 = "rbn1";          ///< the paper's RBN1: degrees of each emotion
+inline constexpr const char* rbn2 = "rbn2";          ///< the paper's RBN2: the six emotions at full strength
+inline constexpr const char* additive = "additive";  ///< degree curves plus a mixture correction (the default)
+}  // namespace model_kind
+
 class ExpressionModel {
  public:
   virtual ~ExpressionModel() = default;
 
-  /// "rbn1", "rbn2", ...
+  /// One of model_kind's names.
   virtual std::string kind() const = 0;
   /// Normalized-unit displacement (2 * schema size values, de-standardized) for an
   /// emotion vector. Allocation-free; `out` has output_size() entries.
@@ -57,7 +65,7 @@ class ExpressionModel {
 };
 
 struct TrainOptions {
-  std::string kind = "rbn2";          ///< "rbn1", "rbn2", "additive"
+  std::string kind = model_kind::rbn2;  ///< one of model_kind's names
   /// Given width. None = the kind's paper default (rbn1 0.5, rbn2 1), unless auto_sigma.
   std::optional<double> sigma;
   /// Pick sigma by leave-one-out cross-validation (sigma_selection.h); ignores `sigma`.
@@ -71,7 +79,7 @@ struct TrainOptions {
 
 struct TrainResult {
   std::unique_ptr<ExpressionModel> model;
-  RbfTrainReport report;
+  TrainReport report;
   std::size_t samples = 0;            ///< training samples used (without the added neutral)
   std::vector<std::string> notes;     ///< human-readable lines for the CLI / app
   std::optional<SigmaSearch> sigma_search;  ///< the LOO table when sigma was automatic

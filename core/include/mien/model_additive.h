@@ -1,5 +1,5 @@
 #pragma once
-// The "additive" model: one model for degrees AND mixtures (issue 5; argued in
+// The "additive" model: one model for degrees AND mixtures (argued and measured in
 // docs/evaluation.md).
 //
 //   d(x) = sum_e f_e(x_e)  +  g(x) * sum_j w_j exp(-|x - c_j|^2 / (2 sigma^2))
@@ -13,7 +13,7 @@
 //      mixed samples (two or more non-zero sliders), so it reproduces them exactly and
 //      can never change a single-emotion result.
 //
-// Properties (tests/core/test_unified_model.cpp): every training sample reproduced; all
+// Properties (tests/core/test_model_additive.cpp): every training sample reproduced; all
 // sliders zero gives zero exactly; other sliders zero gives exactly f_e; each slider's
 // response is C1 and, coordinate by coordinate, monotone wherever its samples are.
 // Displacements in normalized units (base), like every ExpressionModel.
@@ -40,7 +40,7 @@ struct DegreeCurve {
 
 class AdditiveModel final : public ExpressionModel {
  public:
-  static constexpr const char* kKind = "additive";
+  static constexpr const char* kKind = model_kind::additive;
 
   std::string kind() const override { return kKind; }
   void displacement(const EmotionVector& emotion, double* out) const override;

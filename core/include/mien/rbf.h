@@ -15,7 +15,10 @@
 
 namespace mien {
 
-struct RbfTrainReport {
+/// What a training measured, for every model kind (train_model's TrainResult, the CLI's
+/// report, the app's Train view). Each kind solves a Gaussian RBF system (RBN1/RBN2 the
+/// whole model, the additive model its mixture correction), so the fields describe it.
+struct TrainReport {
   double sigma = 0.0;
   double min_input_distance = 0.0;  ///< the paper's guidance range for sigma
   double max_input_distance = 0.0;
@@ -42,7 +45,7 @@ class RbfNetwork {
   /// (condition estimate above kMaxRbfConditionNumber, reported in the message).
   /// The exact 2-norm condition number (an SVD) is computed only when `report` is given.
   static RbfNetwork train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                          double sigma, RbfTrainReport* report = nullptr);
+                          double sigma, TrainReport* report = nullptr);
   /// Rebuilds a trained network from stored parts (model files): centres m x n,
   /// sigmas m (one per centre, eq. 4's sigma_j), weights m x n'. DataError on
   /// mismatched shapes, m == 0, non-finite values or a sigma <= 0.

@@ -56,6 +56,9 @@ struct TrainingSample {
   EmotionVector emotion{};
   std::vector<double> displacement;  ///< normalized units (not standardized)
   std::string source;                ///< e.g. "anna/happy.json" or "samples[3] (authored)"
+  /// How the displacement was made: "annotated" (a subject's photos), or a derived
+  /// sample's origin ("measured", "authored"). Model files count their samples by it.
+  std::string origin = "annotated";
 };
 
 struct TrainingSet {

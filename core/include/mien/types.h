@@ -3,7 +3,7 @@
 //
 // Coordinates: unless a name says otherwise, a point is in *image pixels*: x right,
 // y down, pixel (i, j) covers [i, i+1) x [j, j+1) and its centre is (i + 0.5, j + 0.5)
-// (OpenGL's convention; see docs in design.md). Face-normalized coordinates (units of
+// (OpenGL's convention; docs/design-notes.md, "Conventions that decide correctness"). Face-normalized coordinates (units of
 // `base`, y up along the face) only appear through FaceFrame and say so in their names.
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // The CPU warper: scanline inverse mapping of each destination triangle with bilinear
-// sampling (design.md "Conventions that decide correctness"):
+// sampling (docs/design-notes.md, "Conventions that decide correctness"):
 //  - a destination pixel (i, j) is covered by a triangle when its centre (i+.5, j+.5) is
 //    inside, with the top-left fill rule for centres exactly on an edge, so triangles
 //    sharing an edge write each pixel exactly once. Vertices are first snapped to 1/256
