@@ -1,6 +1,5 @@
 // mien: `mien <command> ...` runs a headless command (see `mien --help`);
 // anything else (no arguments, or files to open) starts the desktop app.
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,10 +20,8 @@ bool looks_like_mistyped_command(const std::string& word) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && mien::cli::is_command(argv[1])) return mien::cli::run(argc, argv);
-  if (argc > 1 && looks_like_mistyped_command(argv[1])) {
-    std::fprintf(stderr, "mien: unknown command '%s' (see mien --help)\n", argv[1]);
-    return 2;
-  }
-  return mien::gui::run_app(std::vector<std::string>(argv + 1, argv + argc));
+  if (argc > 1 && (mien::cli::is_command(argv[1]) || looks_like_mistyped_command(argv[1])))
+    return mien::cli::run(argc, argv);  // a mistyped command is reported there (exit 2)
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return mien::cli::run_guarded("mien", [&] { return mien::gui::run_app(args); });
 }

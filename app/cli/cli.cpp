@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/args.h"
 #include "mien/error.h"
@@ -52,6 +53,25 @@ bool is_command(std::string_view word) {
   return false;
 }
 
+int exit_code_for(std::string_view who, const std::exception& e) {
+  const std::string name(who);
+  if (dynamic_cast<const UsageError*>(&e)) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+    return 2;
+  }
+  // mien::Error (a file, the data, GL that failed) and anything else: bad input.
+  std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+  return 1;
+}
+
+int run_guarded(std::string_view who, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return exit_code_for(who, e);
+  }
+}
+
 int run(int argc, char** argv) {
   const std::string name = argc > 1 ? argv[1] : "--help";
   if (name == "--help" || name == "-h" || name == "help") {
@@ -63,23 +83,9 @@ int run(int argc, char** argv) {
     return 0;
   }
   const Args args(argv + 2, argv + argc);
-  for (const auto& c : kCommands) {
-    if (name != c.name) continue;
-    try {
-      return c.run(args);
-    } catch (const UsageError& e) {
-      std::fprintf(stderr, "mien %s: %s\n", c.name, e.what());
-      return 2;
-    } catch (const Error& e) {
-      std::fprintf(stderr, "mien %s: error: %s\n", c.name, e.what());
-      return 1;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "mien %s: error: %s\n", c.name, e.what());
-      return 1;
-    }
-  }
-  std::fprintf(stderr, "mien: unknown command '%s' (see mien --help)\n", name.c_str());
-  return 2;
+  for (const auto& c : kCommands)
+    if (name == c.name) return run_guarded(std::string("mien ") + c.name, [&] { return c.run(args); });
+  return run_guarded("mien", [&]() -> int { throw UsageError("unknown command '" + name + "' (see mien --help)"); });
 }
 
 }  // namespace mien::cli

@@ -3,6 +3,8 @@
 // Exit codes: 0 success, 1 bad input (message names the file and the problem),
 // 2 bad usage. No command needs a display.
 
+#include <exception>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,8 +16,17 @@ using Args = std::vector<std::string>;  ///< arguments after the command name
 /// True when `word` names a command (or is --help / --version).
 bool is_command(std::string_view word);
 
-/// Runs `mien <argv[1]> ...`; returns the exit code.
+/// Runs `mien <argv[1]> ...` (an unknown name is bad usage); returns the exit code.
 int run(int argc, char** argv);
+
+/// The one place where errors become exit codes, for the commands and the app alike:
+/// prints "<who>: <message>" for a mien::UsageError and returns 2 (bad usage), prints
+/// "<who>: error: <message>" for anything else and returns 1 (bad input: a file, the
+/// data, GL that failed).
+int exit_code_for(std::string_view who, const std::exception& e);
+
+/// Runs `body` and returns its exit code, or exit_code_for what it throws.
+int run_guarded(std::string_view who, const std::function<int()>& body);
 
 // One function per command, each in its own cmd_<name>.cpp.
 int cmd_synth(const Args& args);

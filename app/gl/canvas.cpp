@@ -1,9 +1,9 @@
 #include "gl/canvas.h"
 
-#include <cassert>
 #include <cstring>
 
 #include "gl/gl_check.h"
+#include "mien/assert.h"
 
 namespace mien::gl {
 
@@ -27,7 +27,7 @@ Canvas::~Canvas() {
 }
 
 void Canvas::resize(int width, int height) {
-  assert(width > 0 && height > 0);
+  MIEN_ASSERT(width > 0 && height > 0, "Canvas::resize: a positive size");
   Impl& m = *impl_;
   if (width == m.width && height == m.height) return;
   glBindTexture(GL_TEXTURE_2D, m.texture);
@@ -49,8 +49,8 @@ void Canvas::resize(int width, int height) {
 
 void Canvas::begin(glm::vec4 background) {
   Impl& m = *impl_;
-  assert(m.width > 0 && "Canvas::resize first");
-  assert(!m.open && "Canvas::begin twice without end");
+  MIEN_ASSERT(m.width > 0, "Canvas::resize first");
+  MIEN_ASSERT(!m.open, "Canvas::begin twice without end");
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m.saved_framebuffer);
   glGetIntegerv(GL_VIEWPORT, m.saved_viewport);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.framebuffer);
@@ -64,7 +64,7 @@ void Canvas::begin(glm::vec4 background) {
 
 void Canvas::end() {
   Impl& m = *impl_;
-  assert(m.open && "Canvas::end without begin");
+  MIEN_ASSERT(m.open, "Canvas::end without begin");
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m.saved_framebuffer));
   glViewport(m.saved_viewport[0], m.saved_viewport[1], m.saved_viewport[2], m.saved_viewport[3]);
   m.open = false;
@@ -77,7 +77,7 @@ int Canvas::height() const { return impl_->height; }
 
 Image Canvas::read_back() const {
   const Impl& m = *impl_;
-  assert(m.width > 0 && "Canvas::resize first");
+  MIEN_ASSERT(m.width > 0, "Canvas::resize first");
   StateScope scope;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.framebuffer);
   Image upside_down(m.width, m.height, 4);

@@ -26,7 +26,7 @@ void check_gl(const char* operation) {
   // A context keeps one flag per error kind; drain them so later checks start clean.
   for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
   }
-  throw GlUnavailable("GL error " + gl_error_name(first) + " after " + operation);
+  throw GlFailure("GL error " + gl_error_name(first) + " after " + operation);
 }
 
 void check_framebuffer(const char* what) {
@@ -39,7 +39,7 @@ void check_framebuffer(const char* what) {
                          : "incomplete";
   char code[16];
   std::snprintf(code, sizeof code, "0x%04x", status);
-  throw GlUnavailable(std::string(what) + ": framebuffer " + name + " (status " + code + ")");
+  throw GlFailure(std::string(what) + ": framebuffer " + name + " (status " + code + ")");
 }
 
 namespace {

@@ -8,11 +8,11 @@
 
 namespace mien::gl {
 
-/// Throws GlUnavailable("GL error GL_INVALID_ENUM after <operation>") when the context
+/// Throws GlFailure("GL error GL_INVALID_ENUM after <operation>") when the context
 /// has recorded an error; drains every pending error first so the next check is clean.
 void check_gl(const char* operation);
 
-/// Throws GlUnavailable naming `what` and the status when the bound draw framebuffer
+/// Throws GlFailure naming `what` and the status when the bound draw framebuffer
 /// is not complete.
 void check_framebuffer(const char* what);
 

@@ -16,7 +16,8 @@ namespace mien::gl {
 /// Same contract as mien::warp_image (warp.h): destination starts as a copy of source,
 /// each triangle's `from` vertices (source pixels) land on its `to` vertices.
 /// Creates (once per process, then reuses) an OSMesa core 3.3 context; throws
-/// GlUnavailable when it cannot be had or a shader fails. Not for processes that
+/// GlUnavailable when it cannot be had, GlFailure when a shader or a GL call fails
+/// (gl_error.h: only the first is a reason to fall back to the CPU). Not for processes that
 /// already drive another GL context (the loaded function pointers are global): the
 /// app uses WarpRenderer::read_back() on its own context instead.
 Image warp_image_headless(const Image& source, const std::vector<Vec2>& from,

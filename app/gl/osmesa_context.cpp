@@ -4,6 +4,8 @@
 #include <GL/osmesa.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,8 @@ struct OsMesaContext::Impl {
 };
 
 OsMesaContext::OsMesaContext() : impl_(std::make_unique<Impl>()) {
+  if (const char* no_gl = std::getenv("MIEN_NO_GL"); no_gl && *no_gl && std::string_view(no_gl) != "0")
+    throw GlUnavailable("OSMesa: MIEN_NO_GL is set, so no GL context is made (a machine without GL, acted out)");
   const int attributes[] = {OSMESA_FORMAT,        OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,    0,
                             OSMESA_STENCIL_BITS,  0,

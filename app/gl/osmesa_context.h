@@ -15,7 +15,8 @@ class OsMesaContext {
   /// Creates a core-profile 3.3 context (OSMesaCreateContextAttribs), makes it current
   /// on this thread with a small buffer of its own (rendering goes to FBOs), and loads
   /// GL functions through OSMesaGetProcAddress. Throws GlUnavailable with a clear
-  /// message (what failed, what was asked for) when any step fails.
+  /// message (what failed, what was asked for) when any step fails, and when the
+  /// environment variable MIEN_NO_GL is set (not "" or "0"): a machine without GL, acted out.
   OsMesaContext();
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;

@@ -1,13 +1,13 @@
 #include "gl/overlay_renderer.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <set>
 #include <utility>
 
 #include "gl/gl_check.h"
 #include "gl/shader_program.h"
+#include "mien/assert.h"
 
 namespace mien::gl {
 namespace {
@@ -103,7 +103,8 @@ void OverlayRenderer::draw(const OverlayScene& scene, const OverlayOptions& opti
 
   if (options.show_highlighted)
     for (int index : scene.highlighted_triangles) {
-      assert(index >= 0 && static_cast<std::size_t>(index) < scene.triangles.size());
+      MIEN_ASSERT(index >= 0 && static_cast<std::size_t>(index) < scene.triangles.size(),
+                  "overlay: highlighted triangle index within the triangles");
       const Triangle& t = scene.triangles[static_cast<std::size_t>(index)];
       batch.triangle(scene.mesh_vertices.at(static_cast<std::size_t>(t[0])),
                      scene.mesh_vertices.at(static_cast<std::size_t>(t[1])),
@@ -116,7 +117,8 @@ void OverlayRenderer::draw(const OverlayScene& scene, const OverlayOptions& opti
     for (const Triangle& t : scene.triangles)
       for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]));
     for (auto [a, b] : edges) {
-      assert(a >= 0 && static_cast<std::size_t>(b) < scene.mesh_vertices.size());
+      MIEN_ASSERT(a >= 0 && static_cast<std::size_t>(b) < scene.mesh_vertices.size(),
+                  "overlay: triangle vertex index within the mesh vertices");
       batch.segment(scene.mesh_vertices[static_cast<std::size_t>(a)],
                     scene.mesh_vertices[static_cast<std::size_t>(b)], options.line_width,
                     options.edge_colour);
@@ -124,15 +126,15 @@ void OverlayRenderer::draw(const OverlayScene& scene, const OverlayOptions& opti
   }
 
   if (options.show_arrows) {
-    assert(scene.arrow_from.size() == scene.arrow_to.size());
+    MIEN_ASSERT_EQ(scene.arrow_to.size(), scene.arrow_from.size(), "overlay: one arrow end per arrow start");
     for (std::size_t i = 0; i < scene.arrow_from.size(); ++i)
       batch.arrow(scene.arrow_from[i], scene.arrow_to[i], options.line_width, options.arrow_colour);
   }
 
   std::vector<OverlayVertex> points;
   if (options.show_points) {
-    assert(scene.selected < static_cast<int>(scene.points.size()));
-    assert(scene.next < static_cast<int>(scene.points.size()));
+    MIEN_ASSERT(scene.selected < static_cast<int>(scene.points.size()), "overlay: selected point within the points");
+    MIEN_ASSERT(scene.next < static_cast<int>(scene.points.size()), "overlay: next point within the points");
     auto add = [&](std::size_t i, glm::vec4 colour, float scale) {
       const Vec2& p = scene.points[i];
       points.push_back({static_cast<float>(p.x), static_cast<float>(p.y), colour.x, colour.y,

@@ -46,7 +46,7 @@ struct OverlayOptions {
 
 class OverlayRenderer {
  public:
-  /// Compiles shaders/overlay.vert and overlay.frag; GlUnavailable on failure.
+  /// Compiles shaders/overlay.vert and overlay.frag; GlFailure on failure (file and log).
   OverlayRenderer();
   ~OverlayRenderer();
   OverlayRenderer(const OverlayRenderer&) = delete;

@@ -1,9 +1,9 @@
 #include "gl/shader_program.h"
 
 #include <algorithm>
-#include <cassert>
 
 #include "gl/gl_error.h"
+#include "mien/assert.h"
 
 namespace mien::gl {
 namespace {
@@ -49,7 +49,7 @@ GLuint compile(GLenum stage, const ShaderSource& source) {
   if (ok != GL_TRUE) {
     std::string log = shader_log(shader);
     glDeleteShader(shader);
-    throw GlUnavailable(source.origin + ": shader failed to compile (" + version_line(source.text) +
+    throw GlFailure(source.origin + ": shader failed to compile (" + version_line(source.text) +
                         ", context GLSL " + context_glsl() + "):\n" + log);
   }
   return shader;
@@ -78,14 +78,14 @@ ShaderProgram::ShaderProgram(const ShaderSource& vertex, const ShaderSource& fra
   if (ok != GL_TRUE) {
     std::string log = program_log(program_);
     glDeleteProgram(program_);
-    throw GlUnavailable(vertex.origin + " + " + fragment.origin + ": program failed to link (" +
+    throw GlFailure(vertex.origin + " + " + fragment.origin + ": program failed to link (" +
                         version_line(vertex.text) + ", context GLSL " + context_glsl() + "):\n" + log);
   }
   for (const auto& name : uniforms) {
     GLint location = glGetUniformLocation(program_, name.c_str());
     if (location < 0) {
       glDeleteProgram(program_);
-      throw GlUnavailable(vertex.origin + " + " + fragment.origin + ": uniform '" + name +
+      throw GlFailure(vertex.origin + " + " + fragment.origin + ": uniform '" + name +
                           "' is not an active uniform of the linked program");
     }
     uniforms_.emplace_back(name, location);
@@ -100,7 +100,7 @@ ShaderProgram::~ShaderProgram() {
 GLint ShaderProgram::uniform(const std::string& name) const {
   for (const auto& [n, location] : uniforms_)
     if (n == name) return location;
-  assert(!"uniform not declared when the program was built");
+  MIEN_ASSERT(false, "uniform " + name + " was not declared when the program was built");
   return -1;
 }
 

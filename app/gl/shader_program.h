@@ -15,9 +15,9 @@ namespace mien::gl {
 /// optimised away or misspelt fails here, not silently at draw time).
 class ShaderProgram {
  public:
-  /// Compiles both stages and links them. GlUnavailable on failure, with the shader's
+  /// Compiles both stages and links them. GlFailure on failure, with the shader's
   /// origin (file), its #version, the context's GLSL version and the info log.
-  /// Also GlUnavailable when one of `uniforms` is not an active uniform.
+  /// Also GlFailure when one of `uniforms` is not an active uniform.
   ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment,
                 const std::vector<std::string>& uniforms);
   ~ShaderProgram();

@@ -44,7 +44,7 @@ ShaderSource load_shader_source(const std::string& name) {
     return ShaderSource{name, "embedded copy of " + name, embedded};
   std::string tried;
   for (const auto& dir : dirs) tried += (dir / name).string() + ", ";
-  throw GlUnavailable("shader " + name + " not found (tried " + tried + "and the embedded copies)");
+  throw GlFailure("shader " + name + " not found (tried " + tried + "and the embedded copies)");
 }
 
 }  // namespace mien::gl

@@ -15,7 +15,7 @@ struct ShaderSource {
   std::string text;
 };
 
-/// Throws GlUnavailable when no file and no embedded copy of `name` exists.
+/// Throws GlFailure when no file and no embedded copy of `name` exists.
 ShaderSource load_shader_source(const std::string& name);
 
 /// The copy of `name` embedded at build time, or nullptr.

@@ -1,18 +1,19 @@
 #include "gl/view_transform.h"
+#include "mien/assert.h"
 
 #include <algorithm>
-#include <cassert>
 
 namespace mien::gl {
 
 ViewTransform ViewTransform::identity(int image_width, int image_height) {
-  assert(image_width > 0 && image_height > 0);
+  MIEN_ASSERT(image_width > 0 && image_height > 0, "view transform: a positive image size");
   return ViewTransform{image_width, image_height, 1.0, {0.0, 0.0}};
 }
 
 ViewTransform ViewTransform::fit(int image_width, int image_height, int view_width,
                                  int view_height, double margin) {
-  assert(image_width > 0 && image_height > 0 && view_width > 0 && view_height > 0);
+  MIEN_ASSERT(image_width > 0 && image_height > 0 && view_width > 0 && view_height > 0,
+              "view transform: positive image and view sizes");
   double free_w = std::max(1.0, view_width - 2.0 * margin);
   double free_h = std::max(1.0, view_height - 2.0 * margin);
   double zoom = std::min(free_w / image_width, free_h / image_height);
@@ -21,7 +22,7 @@ ViewTransform ViewTransform::fit(int image_width, int image_height, int view_wid
 }
 
 ViewTransform ViewTransform::zoomed_about(Vec2 view_point, double factor) const {
-  assert(factor > 0.0);
+  MIEN_ASSERT(factor > 0.0, "view transform: a positive zoom factor");
   ViewTransform t = *this;
   Vec2 image_point = view_to_image(view_point);
   t.zoom = zoom * factor;

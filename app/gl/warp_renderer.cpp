@@ -1,11 +1,11 @@
 #include "gl/warp_renderer.h"
 
-#include <cassert>
 #include <memory>
 #include <string>
 
 #include "gl/gl_check.h"
 #include "gl/shader_program.h"
+#include "mien/assert.h"
 
 namespace mien::gl {
 namespace {
@@ -26,7 +26,7 @@ PixelFormat source_format(int channels) {
     case 4: return {GL_RGBA8, GL_RGBA};
     default: break;
   }
-  assert(!"Image channels must be 1 to 4");
+  MIEN_ASSERT(false, "Image channels must be 1 to 4, got " + std::to_string(channels));
   return {GL_RGBA8, GL_RGBA};
 }
 
@@ -167,9 +167,10 @@ WarpRenderer::~WarpRenderer() {
 }
 
 void WarpRenderer::set_source(const Image& source) {
-  assert(source.width > 0 && source.height > 0);
-  assert(source.channels >= 1 && source.channels <= 4);
-  assert(source.pixels.size() == source.stride() * static_cast<std::size_t>(source.height));
+  MIEN_ASSERT(source.width > 0 && source.height > 0, "set_source: a non-empty image");
+  MIEN_ASSERT(source.channels >= 1 && source.channels <= 4, "set_source: 1 to 4 channels");
+  MIEN_ASSERT_EQ(source.pixels.size(), source.stride() * static_cast<std::size_t>(source.height),
+                 "set_source: pixel buffer size");
   Impl& m = *impl_;
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
@@ -246,7 +247,7 @@ void WarpRenderer::set_layer(const ImageLayer& layer) {
 void WarpRenderer::set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles) {
   Impl& m = *impl_;
   for ([[maybe_unused]] const Triangle& t : triangles)
-    for ([[maybe_unused]] int v : t) assert(v >= 0 && static_cast<std::size_t>(v) < from.size());
+    for (int v : t) MIEN_ASSERT(v >= 0 && static_cast<std::size_t>(v) < from.size(), "set_mesh: triangle indices within the vertices");
   std::vector<float> source = to_floats(from);
   glBindVertexArray(m.mesh_vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.source_buffer);
@@ -265,7 +266,7 @@ void WarpRenderer::set_mesh(const std::vector<Vec2>& from, const std::vector<Tri
 
 void WarpRenderer::set_destination(const std::vector<Vec2>& to) {
   Impl& m = *impl_;
-  assert(to.size() == m.from.size() && "set_destination needs one vertex per set_mesh vertex");
+  MIEN_ASSERT_EQ(to.size(), m.from.size(), "set_destination needs one vertex per set_mesh vertex");
   // Only triangles with a moved vertex are drawn: the others are the identity, and the
   // target already holds the source there (copied exactly, as the CPU warper copies
   // them), which is both faster and bit-exact whatever the filtering precision.
@@ -291,8 +292,8 @@ void WarpRenderer::set_destination(const std::vector<Vec2>& to) {
 
 void WarpRenderer::render() {
   Impl& m = *impl_;
-  assert(m.width > 0 && "set_source first");
-  assert(m.have_destination && "set_mesh and set_destination first");
+  MIEN_ASSERT(m.width > 0, "set_source first");
+  MIEN_ASSERT(m.have_destination, "set_mesh and set_destination first");
   StateScope scope;
   plain_draw_state();
 
@@ -362,7 +363,7 @@ void WarpRenderer::finish() const { glFinish(); }
 
 Image WarpRenderer::read_back() const {
   const Impl& m = *impl_;
-  assert(m.width > 0 && "set_source first");
+  MIEN_ASSERT(m.width > 0, "set_source first");
   StateScope scope;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.target_framebuffer);
   GLint old_alignment = 4;
@@ -378,7 +379,7 @@ Image WarpRenderer::read_back() const {
 
 void WarpRenderer::Impl::draw_texture(GLuint texture, int grey_channels, const ViewTransform& view,
                                       bool smooth) const {
-  assert(width > 0 && "set_source first");
+  MIEN_ASSERT(width > 0, "set_source first");
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);

@@ -1,5 +1,5 @@
 #pragma once
-// The GPU warp (issue 3): the source image as a texture, the mesh as textured
+// The GPU warp: the source image as a texture, the mesh as textured
 // triangles - positions from the destination (expressive) vertices, texture
 // coordinates from the source (neutral) vertices - drawn into an offscreen framebuffer
 // at the image's own resolution. The same code serves the GLFW window and OSMesa: it
@@ -43,7 +43,7 @@ class WarpRenderer {
  public:
   /// Compiles and links the warp and display programs (shaders/warp.vert, warp.frag,
   /// image.vert, image.frag; see shader_program.h for where they are read from).
-  /// Throws GlUnavailable naming the shader file, GLSL version and log on failure.
+  /// Throws GlFailure naming the shader file, GLSL version and log on failure.
   WarpRenderer();
   ~WarpRenderer();
   WarpRenderer(const WarpRenderer&) = delete;
@@ -82,7 +82,7 @@ class WarpRenderer {
   void finish() const;
 
   /// The last render as an Image with the source's size and channel count (top row
-  /// first, like every mien::Image). Throws GlUnavailable on a GL error.
+  /// first, like every mien::Image). Throws GlFailure on a GL error.
   Image read_back() const;
 
   /// Draws the last render into the currently bound framebuffer with `view`

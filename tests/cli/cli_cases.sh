@@ -72,6 +72,24 @@ gl_matches_cpu)
   expect 0 "$MIEN" synth --emotion happy=0.7,surprised=0.5 --backend gl -o "$work/gl.png"
   grep -q "warning" <<<"$out" && skip "no GL here: $out"
   expect 0 "$IMGDIFF" "$work/cpu.png" "$work/gl.png" --max-diff 2; echo "$out" ;;
+gl_errors)
+  # GL that fails is an error, never a silent fallback: a copy of the shaders with a
+  # syntax error in warp.frag makes --backend gl exit 1 naming that file, with the
+  # compiler's log, and leaves no output.
+  expect 0 "$MIEN" synth --emotion happy=1 --backend gl -o "$work/gl.png"
+  grep -q "warning" <<<"$out" && skip "no GL here: $out"
+  mkdir "$work/shaders" && cp "$MIEN_SHADERS"/* "$work/shaders/"
+  printf '#version 330 core\nout vec4 o_colour;\nvoid main() { o_colour = vec4(1.0) + ; }\n' > "$work/shaders/warp.frag"
+  expect 1 env MIEN_SHADERS="$work/shaders" "$MIEN" synth --emotion happy=1 --backend gl -o "$work/broken.png"
+  contains "$work/shaders/warp.frag"; contains "failed to compile"; contains "syntax error"
+  grep -qi "warning" <<<"$out" && fail "a broken shader fell back to the CPU:"$'\n'"$out"
+  [ ! -e "$work/broken.png" ] || fail "a failed GL run left an output file"
+  # No GL to be had (MIEN_NO_GL acts out such a machine): a warning, then the CPU
+  # warper's image, identical to --backend cpu.
+  expect 0 env MIEN_NO_GL=1 "$MIEN" synth --emotion happy=1 --backend gl -o "$work/nogl.png"
+  contains "warning: GL backend unavailable"; contains "MIEN_NO_GL is set"
+  expect 0 "$MIEN" synth --emotion happy=1 --backend cpu -o "$work/cpu.png"
+  expect 0 "$IMGDIFF" "$work/cpu.png" "$work/nogl.png" --max-diff 0; echo "$out" ;;
 bad_input)
   expect 1 "$MIEN" synth --face "$work/missing.png" --fcp "$fcp" -o "$work/out.png"; contains "missing.png"
   head -c 200 "$face" > "$work/truncated.png"

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gl/osmesa_context.h"
+#include "image_compare.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 #include "mien/warp.h"
@@ -102,39 +103,22 @@ inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vect
     rasterize_triangle(to[t[0]], to[t[1]], to[t[2]], cpu.width, cpu.height,
                        [&](int x, int y) { warped[static_cast<std::size_t>(y) * cpu.width + x] = 1; });
   }
+  auto is_warped = [&](int x, int y) { return warped[static_cast<std::size_t>(y) * cpu.width + x] != 0; };
+  const mien::test::ImageDifference in = mien::test::compare_images(gpu, cpu, is_warped);
+  const mien::test::ImageDifference out =
+      mien::test::compare_images(gpu, cpu, [&](int x, int y) { return !is_warped(x, y); });
   Parity p;
-  for (int y = 0; y < cpu.height; ++y)
-    for (int x = 0; x < cpu.width; ++x) {
-      int d = 0;
-      for (int c = 0; c < cpu.channels; ++c) d = std::max(d, std::abs(gpu.at(x, y, c) - cpu.at(x, y, c)));
-      if (warped[static_cast<std::size_t>(y) * cpu.width + x]) {
-        ++p.inside;
-        if (d == 0) ++p.exact;
-        if (d <= 1) ++p.within_one; else ++p.over_one;
-        p.max_difference = std::max(p.max_difference, d);
-      } else {
-        ++p.outside;
-        if (d != 0) ++p.outside_unequal;
-      }
-    }
+  p.inside = in.pixels;
+  p.exact = in.pixels - in.differing;
+  p.within_one = in.within_one;
+  p.over_one = in.pixels - in.within_one;
+  p.max_difference = in.max;
+  p.outside = out.pixels;
+  p.outside_unequal = out.differing;
   return p;
 }
 
-/// "" when equal, else where and how two images first differ (for INFO on a CHECK).
-inline std::string first_difference(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
-    return "sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) + "x" +
-           std::to_string(a.channels) + " vs " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-           "x" + std::to_string(b.channels);
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      for (int c = 0; c < a.channels; ++c)
-        if (a.at(x, y, c) != b.at(x, y, c))
-          return "first difference at (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
-                 std::to_string(c) + ": " + std::to_string(a.at(x, y, c)) + " vs " +
-                 std::to_string(b.at(x, y, c));
-  return "";
-}
+using mien::test::first_difference;
 
 /// |gpu - cpu| per channel scaled by 64 (so a 1-level difference is visible), for
 /// looking at a failure.

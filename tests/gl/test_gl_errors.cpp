@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gl/headless_warp.h"
+#include "gl/osmesa_context.h"
 #include "gl/overlay_renderer.h"
 #include "gl/shader_source.h"
 #include "gl/warp_renderer.h"
@@ -38,16 +39,18 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
+/// The message of the GlFailure `make` throws, or "" (a GlUnavailable, a "no GL here"
+/// that callers fall back on, would escape and fail the test).
 std::string thrown_message(auto&& make) {
   try {
     make();
-  } catch (const GlUnavailable& e) {
+  } catch (const GlFailure& e) {
     return e.what();
   }
   return "";
 }
 
-TEST_CASE("a fragment shader that does not compile: GlUnavailable names the file, GLSL version and log") {
+TEST_CASE("a fragment shader that does not compile: GlFailure names the file, GLSL version and log") {
   test::context();
   auto dir = mien::test::temp_dir("gl-broken-shader");
   write_text(dir / "warp.frag", "#version 330 core\nout vec4 o_colour;\nvoid main() { o_colour = undefined_thing; }\n");
@@ -96,7 +99,7 @@ TEST_CASE("shader sources: MIEN_SHADERS first, then the source tree, embedded co
     // Not in the override directory: found in the source tree.
     ShaderSource frag = load_shader_source("warp.frag");
     CHECK(frag.origin == (mien::test::source_dir() / "shaders" / "warp.frag").string());
-    CHECK_THROWS_AS(load_shader_source("no_such_shader.frag"), GlUnavailable);
+    CHECK_THROWS_AS(load_shader_source("no_such_shader.frag"), GlFailure);
   }
   for (const char* name : {"warp.vert", "warp.frag", "image.vert", "image.frag", "overlay.vert", "overlay.frag"}) {
     CAPTURE(name);
@@ -106,11 +109,33 @@ TEST_CASE("shader sources: MIEN_SHADERS first, then the source tree, embedded co
   }
 }
 
+TEST_CASE("MIEN_NO_GL acts out a machine without GL: the context is GlUnavailable, not a GlFailure") {
+  ::setenv("MIEN_NO_GL", "1", 1);
+  std::string message;
+  try {
+    OsMesaContext context;
+  } catch (const GlUnavailable& e) {
+    message = e.what();
+  }
+  ::unsetenv("MIEN_NO_GL");
+  CHECK(message.find("MIEN_NO_GL is set") != std::string::npos);
+  ::setenv("MIEN_NO_GL", "0", 1);  // "0" switches it off
+  CHECK_NOTHROW(OsMesaContext());
+  ::unsetenv("MIEN_NO_GL");
+  test::context();  // the shared test context current again
+}
+
 TEST_CASE("an image wider than GL_MAX_TEXTURE_SIZE is refused with the limit in the message") {
   test::context();
   WarpRenderer renderer;
   Image too_wide(16385, 1, 1, 7);  // llvmpipe's limit is 16384
-  std::string message = thrown_message([&] { renderer.set_source(too_wide); });
+  // No GL for this image: GlUnavailable, which the CLI answers with the CPU warper.
+  std::string message;
+  try {
+    renderer.set_source(too_wide);
+  } catch (const GlUnavailable& e) {
+    message = e.what();
+  }
   INFO(message);
   CHECK(message.find("16385x1 exceeds") != std::string::npos);
   CHECK(message.find("GL_MAX_TEXTURE_SIZE") != std::string::npos);

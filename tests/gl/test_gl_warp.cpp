@@ -1,4 +1,4 @@
-// GPU warp (OSMesa) against the CPU warper: the parity bounds, measured.
+// GPU warp (OSMesa) against the CPU warper: the parity bounds the README states, measured.
 //
 // Tolerances and why:
 //  - warped area: >= 99.9% of pixels within 1 level per channel, none more than 2.
