@@ -71,7 +71,10 @@ target_compile_options(mien_imgui_backends PRIVATE -include glad/gl.h)
 file(GLOB MIEN_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 add_library(mien_gui STATIC ${MIEN_GUI_SOURCES})
 target_include_directories(mien_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_gui PUBLIC mien_core mien_gl mien_cli
+# The app links what it uses (the core, the GL renderer, landmark detection for
+# Auto-place), never the CLI: what both need lives in the core.
+# (ImGui is public: the panels' headers hold ImGui types.)
+target_link_libraries(mien_gui PUBLIC mien_core mien_gl mien_detect PkgConfig::IMGUI
   PRIVATE mien_imgui_backends mien_glad PkgConfig::GLFW mien_warnings)
 
 add_executable(mien main.cpp)

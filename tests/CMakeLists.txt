@@ -2,8 +2,9 @@
 #   core  pure C++ (no GL, no display)     gl   an OSMesa context (no display)
 #   cli   the mien executable end to end   gui  Xvfb + xdotool
 #   observer  tools/observer's recognisers judging mien's faces (Node; skipped without it)
+#   app   the app's commands, headless (also labelled core: no GL, no display)
 # Tests that read data/ print "SKIPPED: <reason>" and are reported as skipped
-# by CTest when it is absent (a user's fresh clone has no ../shared).
+# by CTest when it is absent (MIEN_SHARED_DATA points them elsewhere).
 find_package(doctest REQUIRED)
 include(doctest)
 
@@ -35,6 +36,7 @@ if(MIEN_BUILD_APP)
       PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
       ENVIRONMENT "MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
   endif()
+  add_subdirectory(app)
   add_subdirectory(cli)
   add_subdirectory(observer)
   add_subdirectory(gui)

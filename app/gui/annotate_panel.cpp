@@ -28,7 +28,7 @@ ImU32 group_colour(const std::string& group) {
 }  // namespace
 
 void draw_schematic_face(const App& app, int next, ImVec2 size) {
-  const AppState& s = app.s;
+  const AppState& s = app.state;
   const ImVec2 min = ImGui::GetCursorScreenPos();
   ImGui::Dummy(size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -62,12 +62,13 @@ void draw_schematic_face(const App& app, int next, ImVec2 size) {
 }
 
 void AnnotatePanel::draw_side(App& app) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   ImGui::TextUnformatted("Annotate");
   ImGui::Separator();
   if (!s.face.has_image()) {
-    ImGui::TextWrapped("No photo. Open one with File > Open (Ctrl+O), by dropping it on the window, or on the "
-                       "command line: mien FACE.jpg");
+    ImGui::TextWrapped("No photo. Open one with %s, by dropping it on the window, or on the command line: "
+                       "mien FACE.jpg",
+                       app.commands.label_with_shortcut("File > Open", "file.open").c_str());
     return;
   }
   ImGui::TextWrapped("%s", s.face.image_path.filename().string().c_str());
@@ -107,10 +108,12 @@ void AnnotatePanel::draw_side(App& app) {
   if (ImGui::Button("Remove last")) app.commands.run("edit.remove-last-point");
   ImGui::SameLine();
   if (ImGui::Button("Auto-place")) app.commands.run("edit.auto-place");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("place all 30 points with dlib's face landmark model (Ctrl+D)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", app.commands.label_with_shortcut("place all 30 points with dlib's face landmark model",
+                                                             "edit.auto-place").c_str());
   ImGui::SameLine();
   if (ImGui::Button("Fit")) app.commands.run("view.fit");
-  if (ImGui::Button("Save (Ctrl+S)")) app.commands.run("file.save");
+  if (ImGui::Button(app.commands.label_with_shortcut("Save", "file.save").c_str())) app.commands.run("file.save");
   app.layout.item("annotate.save");
   ImGui::SameLine();
   if (ImGui::Button("Import .pts/.tem")) app.commands.run("file.import-points");
@@ -120,10 +123,14 @@ void AnnotatePanel::draw_side(App& app) {
   if (ImGui::Button("Export .tem")) app.commands.run("file.export-tem");
   ImGui::EndDisabled();
   if (ImGui::CollapsingHeader("How to")) {
+    // The shortcuts come from the commands table, so this text cannot disagree with the keys.
+    auto keys = [&app](const char* name) { return app.commands.find(name)->shortcut_text(); };
     ImGui::TextWrapped(
         "Click: place the next point.  Drag a point: move it.  Right-click a point: re-place it.  "
-        "Arrow keys: nudge the selected point 1 px (Shift 10 px, Ctrl 0.1 px).  Backspace: remove the last point.  "
-        "Wheel: zoom at the cursor.  Middle drag or Space+drag: pan.  F: fit.  Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
+        "Arrow keys: nudge the selected point 1 px (Shift 10 px, Ctrl 0.1 px).  %s: remove the last point.  "
+        "Wheel: zoom at the cursor.  Middle drag or Space+drag: pan.  %s: fit.  %s: undo.  %s: redo.",
+        keys("edit.remove-last-point").c_str(), keys("view.fit").c_str(), keys("edit.undo").c_str(),
+        keys("edit.redo").c_str());
   }
   if (ImGui::CollapsingHeader("Points")) {
     for (std::size_t i = 0; i < s.schema->size(); ++i) {
@@ -136,7 +143,7 @@ void AnnotatePanel::draw_side(App& app) {
 }
 
 void AnnotatePanel::draw_main(App& app, ImVec2 size) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   if (!s.face.has_image()) {
     ImGui::TextWrapped("Drop a photo here.");
     return;
@@ -233,16 +240,16 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   }
 
   try {
-    app.live.ensure_source(*app.warp, s.face);
+    app.live.ensure_source(app.warp_renderer(), s.face);
     image.compose([&](const gl::ViewTransform& t) {
-      app.warp->draw_source(t, image.view.scale < 1.0f);
+      app.warp_renderer().draw_source(t, image.view.scale < 1.0f);
       gl::OverlayScene scene;
       scene.points = points;
       scene.selected = s.annotate.selected;
       scene.next = s.annotate.replace;
       gl::OverlayOptions options;
       options.point_radius = 4.0f;
-      app.overlay->draw(scene, options, t);
+      app.overlay_renderer().draw(scene, options, t);
     });
   } catch (const std::exception& e) {
     s.messages.error(e.what());

@@ -1,11 +1,22 @@
 #pragma once
-// The app: state, commands, panels and the GL renderers, one frame at a time.
-// gui.cpp owns the window and the ImGui context and calls frame() between
-// ImGui::NewFrame() and ImGui::Render().
+// The app without its window: state, the commands table, files, export, undo and the
+// --exec script. No GLFW or ImGui call is made here and no GL context is needed to
+// construct an App or run its commands, so it can be driven headless (tests/app); the
+// GL renderers are made on first use (warp_renderer()), by the drawing code or by an
+// export, inside the window's context. The window side is gui.cpp (the GLFW loop),
+// chrome.cpp (menu, toolbar, status bar, modals) and the panels (*_panel.cpp).
+//
+// The files of App's members, by concern:
+//   app.cpp           construction, frame bookkeeping, edits and undo sessions, keys
+//   app_commands.cpp  the commands table (names, menu labels, shortcuts, actions)
+//   app_files.cpp     open, save, recent files, autosave, training-set photos
+//   app_export.cpp    frame and animation export (ffmpeg through an argv)
 
 #include <deque>
+#include <functional>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,111 +29,132 @@
 #include "gui/layout_report.h"
 #include "gui/live_warp.h"
 #include "gui/panels.h"
-
-struct GLFWwindow;
+#include "mien/model.h"
 
 namespace mien::gui {
 
 class App {
  public:
-  App(AppOptions options, GLFWwindow* window);
+  /// Opens the options' files (or the bundled face) and the bundled model. `now` is the
+  /// clock (seconds) the frame times are measured from. Needs no window and no GL.
+  explicit App(AppOptions options, double now = 0.0);
   ~App();
 
-  /// Builds one frame of UI (and renders the image canvases).
-  void frame();
-  /// Called after ImGui's draw data is rendered, before the buffer swap.
-  void after_render(int framebuffer_w, int framebuffer_h);
-  /// True while something animates or is dragged: the loop should not wait for events.
+  // ---- frames (the window calls these around its drawing; tests call them directly) ----
+  /// Start of a frame at time `now` (seconds): script steps that are due, the animation clock.
+  void begin_frame(double now);
+  /// End of a frame: autosave, frame-time bookkeeping, a pending quit request.
+  void end_frame();
+  /// True while something animates or a script runs: the loop should not wait for events.
   bool busy() const;
-  /// The window's close button was pressed: ask about unsaved work or exit.
+  /// The window's close button or file.quit: asks about unsaved work (unsaved_prompt) or exits.
   void on_close_requested();
   bool should_exit() const { return exit_now_; }
   void on_drop(const std::vector<std::string>& paths);
-  /// A key press or repeat from GLFW (queued: a tap shorter than a frame still counts).
+  /// Time the last frame took from NewFrame to after the buffer swap (ms): what a frame
+  /// costs, unlike the interval between frames, which waits for input.
+  void note_frame_cost(double ms);
+  /// Recomputes the window title (with the unsaved marker).
+  std::string title() const;
+  int frame_index() const { return frame_index_; }
+
+  // ---- keys ----
+  /// A key press or repeat (GLFW key code and modifier bits), queued: a tap shorter
+  /// than a frame still counts.
   struct KeyEvent {
     int key = 0;
     int mods = 0;
   };
-  /// Time the last frame took from NewFrame to after the buffer swap (ms): what a frame
-  /// costs, unlike the interval between frames, which waits for input.
-  void note_frame_cost(double ms);
   void on_key(int key, int mods) { key_queue_.push_back({key, mods}); }
-  /// This frame's key presses (bindings consume theirs; panels may read the rest).
+  /// Runs the commands bound to this frame's queued keys, unless `blocked` (a modal or
+  /// the file dialog is open); with `text_input` (a text field has focus) only chords
+  /// with Ctrl count. The keys no binding took stay in key_events() for the panels.
+  void dispatch_keys(bool blocked, bool text_input);
   const std::vector<KeyEvent>& key_events() const { return keys_; }
-  /// Recomputes the window title (with the unsaved marker).
-  std::string title() const;
 
   // ---- edits (undo) ----
   /// Records the state before an edit named `label` (one undo step).
   void record(const std::string& label);
-  /// Call after changing s.edit.points: mirrors them into a linked training photo.
+  /// Call after changing state.edit.points: mirrors them into a linked training photo.
   void points_changed();
-  /// Call after changing s.edit.training.
-  void training_changed() { ++s.edit.training_revision; }
-  /// After an ImGui widget: one drag/typing session = one undo step.
-  void undo_guard(const std::string& label);
+  /// Call after changing state.edit.training.
+  void training_changed() { ++state.edit.training_revision; }
+  /// One widget session (a drag, or typing into a field) over state.edit is one undo
+  /// step. `started`: the widget was activated this frame; `finished`: released after an
+  /// edit; `ended`: released. A widget may already change the state in the frame it is
+  /// activated, so `revert` puts this frame's change back into the copy taken when the
+  /// session starts: the state is copied once per session, never per frame.
+  void edit_session(const std::string& label, bool started, bool finished, bool ended,
+                    const std::function<void(Editable&)>& revert);
 
-  // ---- files ----
+  // ---- files (app_files.cpp) ----
   void open_path(const std::filesystem::path& path);
   void open_face(LoadedFace loaded);
   bool save_all();
   void save_face_as(const std::filesystem::path& path);
   void save_training_as(const std::filesystem::path& path);
   void load_model_file(const std::filesystem::path& path);
-  void export_frame(const std::filesystem::path& path);
-  void export_animation(const std::filesystem::path& folder);
+  void import_points_file(const std::filesystem::path& path);
+  void export_points(const std::filesystem::path& path);
   void open_training_photo(int subject, int entry);
   /// Adds a subject whose neutral is `photo` (with its annotation when one exists).
   void add_training_subject(const std::filesystem::path& photo);
   /// Adds an expressive photo (unlabelled) to subject `subject`.
   void add_expressive_photo(int subject, const std::filesystem::path& photo);
+  /// Restores the offered autosave (state.autosave_offer) as an unsaved edit.
+  void restore_autosave();
+  void discard_autosave();
+  void remove_autosave();
   std::filesystem::path dialog_dir() const;
 
-  AppState s;
+  // ---- export (app_export.cpp; these render, so they need the window's GL context) ----
+  void export_frame(const std::filesystem::path& path);
+  void export_animation(const std::filesystem::path& folder);
+
+  // ---- the GL renderers, made on first use (inside the window's GL context) ----
+  gl::WarpRenderer& warp_renderer();
+  gl::OverlayRenderer& overlay_renderer();
+  bool has_renderers() const { return warp_ != nullptr; }
+
+  /// A screenshot asked for by app.screenshot, taken by the window after rendering.
+  std::string take_screenshot_request();
+
+  /// Bumps every image view's fit request (view.fit, a new photo).
+  void fit_views();
+  void new_model(TrainResult result);
+
+  AppState state;
   CommandRegistry commands;
   FileDialog dialog;
   LayoutReport layout;
-  std::unique_ptr<gl::WarpRenderer> warp;
-  std::unique_ptr<gl::OverlayRenderer> overlay;
   LiveWarp live;
   AnnotatePanel annotate_panel;
   TrainPanel train_panel;
   MixPanel mix_panel;
   TeachPanel teach_panel;
   bool ffmpeg_available = false;
-  double now = 0.0;  ///< glfwGetTime() at the start of this frame
+  double now = 0.0;  ///< the clock at the start of this frame (seconds)
+  /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
+  bool unsaved_prompt = false;
 
  private:
-  void register_commands();
-  void handle_key_bindings();
-  void draw_menu_bar();
-  void draw_toolbar();
-  void draw_status_bar();
-  void draw_modals();
+  void register_commands();  // app_commands.cpp
   void run_pending_script();
   void autosave_if_due();
   void update_stats();
-  void remove_autosave();
-  void set_view(View v);
-  void new_model(TrainResult result);
 
-  GLFWwindow* window_;
+  std::unique_ptr<gl::WarpRenderer> warp_;
+  std::unique_ptr<gl::OverlayRenderer> overlay_;
   std::vector<KeyEvent> key_queue_;
   std::vector<KeyEvent> keys_;
-  std::optional<Editable> guard_before_;
-  Editable frame_start_edit_;
+  std::optional<Editable> session_before_;
+  int frame_start_training_revision_ = 0;
   std::deque<std::pair<std::string, std::string>> script_;
   int script_wait_frames_ = 0;
   int frame_index_ = 0;
   std::string screenshot_path_;
   bool exit_now_ = false;
-  bool ask_unsaved_ = false;
-  bool closing_ = false;
   double last_frame_time_ = 0.0;
-  friend struct AnnotatePanel;
-  friend struct TrainPanel;
-  friend struct MixPanel;
-  friend struct TeachPanel;
 };
 
 }  // namespace mien::gui

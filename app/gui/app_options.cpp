@@ -11,7 +11,7 @@ int parse_positive(const std::string& text, const std::string& flag) {
   int value = 0;
   auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value <= 0)
-    throw Error(flag + ": expected a positive integer, got '" + text + "'");
+    throw UsageError(flag + ": expected a positive integer, got '" + text + "'");
   return value;
 }
 
@@ -36,13 +36,13 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> const std::string& {
-      if (i + 1 >= args.size()) throw Error(std::string(flag) + ": missing value\n" + app_usage());
+      if (i + 1 >= args.size()) throw UsageError(std::string(flag) + ": missing value\n" + app_usage());
       return args[++i];
     };
     if (a == "--window-size") {
       const std::string& v = value("--window-size");
       auto x = v.find('x');
-      if (x == std::string::npos) throw Error("--window-size: expected WxH, got '" + v + "'");
+      if (x == std::string::npos) throw UsageError("--window-size: expected WxH, got '" + v + "'");
       o.window_width = parse_positive(v.substr(0, x), "--window-size");
       o.window_height = parse_positive(v.substr(x + 1), "--window-size");
     } else if (a == "--no-autosave-prompt") {
@@ -62,7 +62,7 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
     } else if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a.size() > 1 && a[0] == '-') {
-      throw Error("unknown flag '" + a + "'\n" + app_usage());
+      throw UsageError("unknown flag '" + a + "'\n" + app_usage());
     } else {
       o.files.push_back(a);
     }

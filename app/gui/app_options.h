@@ -22,7 +22,7 @@ struct AppOptions {
   bool help = false;
 };
 
-/// Parses the app's arguments. Throws mien::Error with a usage hint on a bad flag.
+/// Parses the app's arguments. Throws mien::UsageError with a usage hint on a bad flag.
 AppOptions parse_app_options(const std::vector<std::string>& args);
 
 /// The flags, one per line, for --help.

@@ -1,7 +1,9 @@
 #pragma once
 // The app's state in one owned struct (Polyscope's Context habit): documents, what
-// undo covers, the model, view settings and messages. Panels read and edit it; the
-// commands in app.cpp are the only way state changes that the user asked for.
+// undo covers, the model, view settings and messages. Menus, keys and scripts change
+// it through the commands (app_commands.cpp); the panels also edit it in place for
+// direct manipulation (dragging a point or a slider, ticking a display option), and
+// record an undo step first wherever the change is one undo covers (Editable).
 
 #include <chrono>
 #include <filesystem>
@@ -57,7 +59,7 @@ struct TrainingDocument {
 struct ModelSlot {
   std::unique_ptr<ExpressionModel> model;
   std::string label;                      ///< file name or "trained <kind>"
-  std::optional<RbfTrainReport> report;   ///< of the last training in this session
+  std::optional<TrainReport> report;   ///< of the last training in this session
   std::vector<std::string> notes;
   std::size_t samples = 0;
   int revision = 0;                       ///< bumped whenever `model` is replaced

@@ -1,5 +1,7 @@
 #include "gui/commands.h"
 
+#include "mien/error.h"
+
 namespace mien::gui {
 namespace {
 
@@ -10,9 +12,38 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+std::string key_name(int key) {
+  if ((key >= GLFW_KEY_A && key <= GLFW_KEY_Z) || (key >= GLFW_KEY_0 && key <= GLFW_KEY_9))
+    return std::string(1, static_cast<char>(key));  // GLFW's codes are the ASCII letters and digits
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
+  switch (key) {
+    case GLFW_KEY_BACKSPACE: return "Backspace";
+    case GLFW_KEY_TAB: return "Tab";
+    case GLFW_KEY_ENTER: return "Enter";
+    case GLFW_KEY_ESCAPE: return "Esc";
+    case GLFW_KEY_DELETE: return "Delete";
+    case GLFW_KEY_SPACE: return "Space";
+    default: return "key " + std::to_string(key);
+  }
+}
+
 }  // namespace
 
+std::string shortcut_text(const Shortcut& s) {
+  return std::string(s.ctrl ? "Ctrl+" : "") + (s.shift ? "Shift+" : "") + key_name(s.key);
+}
+
+std::string Command::shortcut_text() const {
+  std::string text;
+  for (const Shortcut& s : shortcuts) text += (text.empty() ? "" : " / ") + gui::shortcut_text(s);
+  return text;
+}
+
 void CommandRegistry::add(Command c) {
+  if (commands_.count(c.name)) throw DataError("command " + c.name + " is declared twice");
+  for (const Shortcut& s : c.shortcuts)
+    if (const Command* other = bound_to(s))
+      throw DataError("commands " + other->name + " and " + c.name + " both claim " + gui::shortcut_text(s));
   std::string name = c.name;
   commands_[name] = std::move(c);
 }
@@ -20,6 +51,19 @@ void CommandRegistry::add(Command c) {
 const Command* CommandRegistry::find(const std::string& name) const {
   auto it = commands_.find(name);
   return it == commands_.end() ? nullptr : &it->second;
+}
+
+const Command* CommandRegistry::bound_to(const Shortcut& chord) const {
+  for (const auto& [name, c] : commands_)
+    for (const Shortcut& s : c.shortcuts)
+      if (s == chord) return &c;
+  return nullptr;
+}
+
+std::string CommandRegistry::label_with_shortcut(const std::string& text, const std::string& name) const {
+  const Command* c = find(name);
+  if (!c || c->shortcuts.empty()) return text;
+  return text + " (" + gui::shortcut_text(c->shortcuts.front()) + ")";
 }
 
 bool CommandRegistry::is_enabled(const std::string& name) const {

@@ -1,33 +1,47 @@
 #pragma once
 // Every user action is a named command. Menus, key bindings, the --exec scripts and
-// the undo labels all go through this one registry, so what a menu does and what a
-// script does cannot drift apart.
+// the undo labels all go through this one registry; a command's shortcuts are declared
+// once, with it, and both the menu text and the key binding are read from there, so
+// what a menu says, what a key does and what a script does cannot drift apart.
 
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>  // key codes only (GLFW_KEY_*): nothing here calls GLFW
+
 namespace mien::gui {
 
-struct Command {
-  std::string name;       ///< stable id, e.g. "file.save", "mix.preset.happy"
-  std::string label;      ///< menu text
-  std::string shortcut;   ///< shown in menus, e.g. "Ctrl+S" (bindings are separate)
-  std::function<void(const std::string& arg)> run;
-  std::function<bool()> enabled;  ///< empty = always enabled
-};
+/// GLFW's modifier bits, as KeyEvent::mods carries them.
+inline constexpr int kModShift = GLFW_MOD_SHIFT;
+inline constexpr int kModControl = GLFW_MOD_CONTROL;
 
-/// A key chord bound to a command. `key` is a GLFW key code.
-struct KeyBinding {
+/// A key chord. `key` is a GLFW key code.
+struct Shortcut {
   int key = 0;
   bool ctrl = false;
   bool shift = false;
-  std::string command;
+  bool operator==(const Shortcut&) const = default;
+};
+
+/// "Ctrl+Shift+Z", "F1", "Backspace".
+std::string shortcut_text(const Shortcut& s);
+
+struct Command {
+  std::string name;                 ///< stable id, e.g. "file.save", "mix.preset.happy"
+  std::string label;                ///< menu text
+  std::vector<Shortcut> shortcuts;  ///< the key chords that run it (the first is the main one)
+  std::function<void(const std::string& arg)> run;
+  std::function<bool()> enabled;    ///< empty = always enabled
+  /// The shortcuts as a menu shows them: "Ctrl+Shift+Z / Ctrl+Y", or "".
+  std::string shortcut_text() const;
 };
 
 class CommandRegistry {
  public:
+  /// Adds a command; DataError when its name or one of its chords is taken already.
   void add(Command c);
   const Command* find(const std::string& name) const;
   bool is_enabled(const std::string& name) const;
@@ -37,13 +51,13 @@ class CommandRegistry {
   /// Returns the names that were unknown or disabled.
   std::vector<std::string> run_script(const std::string& script);
   const std::map<std::string, Command>& all() const { return commands_; }
-
-  void bind(KeyBinding b) { bindings_.push_back(std::move(b)); }
-  const std::vector<KeyBinding>& bindings() const { return bindings_; }
+  /// The command a chord runs, or nullptr.
+  const Command* bound_to(const Shortcut& chord) const;
+  /// "Save (Ctrl+S)": a button's text with the command's main shortcut.
+  std::string label_with_shortcut(const std::string& text, const std::string& name) const;
 
  private:
   std::map<std::string, Command> commands_;
-  std::vector<KeyBinding> bindings_;
 };
 
 /// Splits a --exec script into (name, argument) steps.

@@ -7,6 +7,7 @@
 
 #include "mien/error.h"
 #include "mien/paths.h"
+#include "mien/point_checks.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -89,6 +90,7 @@ LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) 
   if (fs::exists(out.doc.annotation_path, ec)) {
     Annotation a = read_annotation(out.doc.annotation_path, schema);
     check_point_count(a.points, schema, out.doc.annotation_path);
+    check_points_fit(a.points, out.doc.image, out.doc.annotation_path.string());
     out.points = a.points;
   }
   out.doc.saved_points = out.points;
@@ -107,6 +109,7 @@ LoadedFace load_face_from_annotation(const fs::path& annotation_in, const Schema
   out.doc.image_path = photo.lexically_normal();
   out.doc.image = load_image(out.doc.image_path);
   out.doc.annotation_path = annotation;
+  check_points_fit(a.points, out.doc.image, annotation.string());
   out.points = a.points;
   out.doc.saved_points = a.points;
   const fs::path autosave = autosave_path_for(annotation);

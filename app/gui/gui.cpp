@@ -2,7 +2,9 @@
 // for events when nothing moves, so an idle window uses no CPU.
 #include "gui/gui.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 
 #include "gl/gl_loader.h"
 #include "gui/app.h"
+#include "gui/chrome.h"
 #include "mien/error.h"
 
 namespace mien::gui {
@@ -34,6 +37,24 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
 
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "mien: GLFW error %d: %s\n", code, text); }
 
+/// The screenshot app.screenshot asked for: the back buffer just rendered, as a PNG.
+void save_screenshot(App& app, int fb_w, int fb_h) {
+  const std::string path = app.take_screenshot_request();
+  if (path.empty()) return;
+  Image shot(fb_w, fb_h, 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, fb_w, fb_h, GL_RGBA, GL_UNSIGNED_BYTE, shot.pixels.data());
+  Image flipped(fb_w, fb_h, 4);  // GL rows are bottom-up
+  for (int y = 0; y < fb_h; ++y) std::copy_n(shot.row(fb_h - 1 - y), shot.stride(), flipped.row(y));
+  try {
+    save_png(path, flipped);
+    app.state.messages.info("screenshot " + path);
+  } catch (const std::exception& e) {
+    app.state.messages.error(e.what());
+  }
+}
+
 void on_close(GLFWwindow* window) {
   // Closing is decided by the app (it may ask about unsaved work).
   glfwSetWindowShouldClose(window, GLFW_FALSE);
@@ -43,35 +64,25 @@ void on_close(GLFWwindow* window) {
 }  // namespace
 
 int run_app(const std::vector<std::string>& args) {
-  AppOptions options;
-  try {
-    options = parse_app_options(args);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "mien: %s\n", e.what());
-    return 2;
-  }
+  AppOptions options = parse_app_options(args);  // UsageError: exit 2 (cli.cpp)
   if (options.help) {
     std::printf("%s", app_usage().c_str());
     return 0;
   }
   glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) {
-    std::fprintf(stderr, "mien: cannot start the desktop app (no display?). Headless commands: mien --help\n");
-    return 1;
-  }
+  if (!glfwInit()) throw Error("cannot start the desktop app (no display?). Headless commands: mien --help");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   GLFWwindow* window = glfwCreateWindow(options.window_width, options.window_height, "mien", nullptr, nullptr);
   if (!window) {
-    std::fprintf(stderr, "mien: cannot create an OpenGL 3.3 core window\n");
     glfwTerminate();
-    return 1;
+    throw Error("cannot create an OpenGL 3.3 core window");
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
-  int code = 0;
+  std::exception_ptr failure;  // rethrown after the cleanup below
   bool imgui_glfw = false, imgui_gl = false;
   try {
     gl::load_gl_functions(glfwGetProcAddress);
@@ -84,7 +95,11 @@ int run_app(const std::vector<std::string>& args) {
     imgui_gl = ImGui_ImplOpenGL3_Init("#version 330");
     if (!imgui_glfw || !imgui_gl) throw Error("cannot initialise Dear ImGui's GLFW/OpenGL 3 backends");
     {
-      App app(std::move(options), window);
+      App app(std::move(options), glfwGetTime());
+      // The renderers now, in the window's context: a shader that fails stops the app
+      // here with its file and log, before the first frame.
+      app.warp_renderer();
+      app.overlay_renderer();
       glfwSetWindowUserPointer(window, &app);
       glfwSetDropCallback(window, on_drop);
       glfwSetWindowCloseCallback(window, on_close);
@@ -93,7 +108,7 @@ int run_app(const std::vector<std::string>& args) {
       while (!app.should_exit()) {
         // Keep drawing a few frames after the last event so ImGui settles (hover,
         // popups), then sleep until something happens.
-        if (app.busy() || idle_frames < 3) glfwPollEvents();
+        if (app.busy() || ImGui::IsAnyMouseDown() || idle_frames < 3) glfwPollEvents();
         else glfwWaitEventsTimeout(0.5);
         if (!g_dropped.empty()) {
           app.on_drop(g_dropped);
@@ -108,7 +123,7 @@ int run_app(const std::vector<std::string>& args) {
         const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
                            ImGui::IsAnyMouseDown() || io.InputQueueCharacters.Size > 0;
         idle_frames = input ? 0 : idle_frames + 1;
-        app.frame();
+        draw_frame(app, glfwGetTime());
         ImGui::Render();
         int fb_w = 0, fb_h = 0;
         glfwGetFramebufferSize(window, &fb_w, &fb_h);
@@ -116,7 +131,7 @@ int run_app(const std::vector<std::string>& args) {
         glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        app.after_render(fb_w, fb_h);
+        save_screenshot(app, fb_w, fb_h);
         glfwSwapBuffers(window);
         app.note_frame_cost((glfwGetTime() - frame_start) * 1000.0);
         if (std::string t = app.title(); t != title) {
@@ -126,16 +141,16 @@ int run_app(const std::vector<std::string>& args) {
       }
       glfwSetWindowUserPointer(window, nullptr);
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mien: %s\n", e.what());
-    code = 1;
+  } catch (...) {
+    failure = std::current_exception();
   }
   if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
   if (imgui_glfw) ImGui_ImplGlfw_Shutdown();
   if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   glfwDestroyWindow(window);
   glfwTerminate();
-  return code;
+  if (failure) std::rethrow_exception(failure);
+  return 0;
 }
 
 }  // namespace mien::gui

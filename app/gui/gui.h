@@ -7,7 +7,9 @@
 
 namespace mien::gui {
 
-/// Runs the app until its window closes; returns the process exit code.
+/// Runs the app until its window closes and returns 0; --help prints the flags. Throws
+/// mien::UsageError for a bad flag, mien::Error when no window can be had or the app
+/// fails (main maps them to exit codes through cli::run_guarded).
 int run_app(const std::vector<std::string>& args);
 
 }  // namespace mien::gui

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "mien/error.h"
+#include "mien/point_checks.h"
 
 namespace mien::gui {
 
@@ -48,6 +49,7 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
   try {
     if (new_mesh) {
       mesh_valid_ = false;
+      check_distinct_points(neutral, face.annotation_path.filename().string());
       rig_ = build_face_rig(neutral, face.image.width, face.image.height);
       renderer.set_mesh(rig_.mesh.vertices, rig_.mesh.triangles);
       mesh_neutral_ = neutral;

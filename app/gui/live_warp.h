@@ -2,8 +2,8 @@
 // The per-frame pipeline of the Mix and Teach views: sliders -> model -> synthesized
 // FCPs (pixels) -> mesh vertices -> GPU warp. Work is skipped when nothing it depends
 // on changed, so an idle window costs nothing and a slider drag costs one model
-// evaluation and one warp per frame. Problems (incomplete face, degenerate frame,
-// duplicate points) become a message, never an exception.
+// evaluation and one warp per frame. In update(), problems (incomplete face, degenerate
+// frame, coincident points, GL errors) become a message (problem()), never an exception.
 
 #include <string>
 #include <vector>
@@ -23,7 +23,8 @@ class LiveWarp {
   bool update(gl::WarpRenderer& renderer, const FaceDocument& face, const Shape& neutral,
               const ModelSlot& model, const EmotionVector& emotion, bool finish);
 
-  /// Uploads the face's photo when it changed since the last call (GlUnavailable on failure).
+  /// Uploads the face's photo when it changed since the last call (gl::GlUnavailable or
+  /// gl::GlFailure on failure: the only call here that throws).
   void ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face);
   bool has_source(const FaceDocument& face) const { return face.has_image() && image_revision_ == face.image_revision; }
 

@@ -6,7 +6,6 @@
 
 #include <imgui.h>
 
-#include "cli/common.h"
 #include "mien/emotion.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
@@ -15,14 +14,14 @@
 namespace mien::gui {
 
 EmotionVector MixPanel::shown_emotion(const App& app) {
-  EmotionVector e = app.s.edit.mix;
-  if (app.s.mix.playing)
-    for (double& v : e) v *= app.s.mix.play_t;
+  EmotionVector e = app.state.edit.mix;
+  if (app.state.mix.playing)
+    for (double& v : e) v *= app.state.mix.play_t;
   return e;
 }
 
 void MixPanel::draw_side(App& app) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   ImGui::TextUnformatted("Mix");
   ImGui::Separator();
   ImGui::Text("Model: %s", s.model.model ? s.model.label.c_str() : "(none)");
@@ -33,7 +32,8 @@ void MixPanel::draw_side(App& app) {
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
   app.layout.item("mix.reset");
   ImGui::SameLine();
-  if (ImGui::Button(s.mix.playing ? "Playing..." : "Play (P)")) app.commands.run("mix.play");
+  if (ImGui::Button(s.mix.playing ? "Playing..." : app.commands.label_with_shortcut("Play", "mix.play").c_str()))
+    app.commands.run("mix.play");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
   float seconds = static_cast<float>(s.mix.play_seconds);
@@ -85,13 +85,13 @@ void MixPanel::draw_side(App& app) {
 }
 
 void MixPanel::draw_main(App& app, ImVec2 size) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   if (!s.face.has_image()) {
     ImGui::TextWrapped("Open a photo with File > Open or drop one here.");
     return;
   }
   const EmotionVector emotion = shown_emotion(app);
-  const bool ok = app.live.update(*app.warp, s.face, s.edit.points, s.model, emotion, s.options.stats);
+  const bool ok = app.live.update(app.warp_renderer(), s.face, s.edit.points, s.model, emotion, s.options.stats);
   const int w = s.face.image.width, h = s.face.image.height;
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   const bool both = s.mix.layout == MixLayout::side_by_side;
@@ -114,9 +114,9 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     neutral.view.navigate(neutral_hovered);
     app.layout.view("neutral", neutral.view);
     try {
-      app.live.ensure_source(*app.warp, s.face);
+      app.live.ensure_source(app.warp_renderer(), s.face);
       neutral.compose([&](const gl::ViewTransform& t) {
-        app.warp->draw_source(t, neutral.view.scale < 1.0f);
+        app.warp_renderer().draw_source(t, neutral.view.scale < 1.0f);
         gl::OverlayScene scene;
         scene.points = s.edit.points;
         gl::OverlayOptions o = options;
@@ -126,7 +126,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
           scene.triangles = app.live.mesh().triangles;
         }
         o.show_arrows = false;
-        app.overlay->draw(scene, o, t);
+        app.overlay_renderer().draw(scene, o, t);
       });
     } catch (const std::exception& e) {
       s.messages.error(e.what());
@@ -143,10 +143,10 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       synthesized.compose([&](const gl::ViewTransform& t) {
         if (!ok) {
-          if (app.live.has_source(s.face)) app.warp->draw_source(t, synthesized.view.scale < 1.0f);
+          if (app.live.has_source(s.face)) app.warp_renderer().draw_source(t, synthesized.view.scale < 1.0f);
           return;
         }
-        app.warp->draw_result(t, synthesized.view.scale < 1.0f);
+        app.warp_renderer().draw_result(t, synthesized.view.scale < 1.0f);
         gl::OverlayScene scene;
         scene.points = app.live.synthesized();
         scene.mesh_vertices = app.live.moved();
@@ -154,7 +154,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
         scene.highlighted_triangles = app.live.foldovers();
         scene.arrow_from = s.edit.points;
         scene.arrow_to = app.live.synthesized();
-        app.overlay->draw(scene, options, t);
+        app.overlay_renderer().draw(scene, options, t);
       });
     } catch (const std::exception& e) {
       s.messages.error(e.what());
@@ -179,15 +179,17 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
 
 
 void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
-  auto& s = app.s;
+  auto& s = app.state;
   for (std::size_t i = 0; i < kEmotionCount; ++i) {
     const std::string name(kEmotionNames[i]);
-    const double lo = 0.0, hi = 1.0;
+    // Dragged and typed (Ctrl+click) values alike stay in the one range every front end offers.
+    const double lo = kEmotionRange.min, hi = kEmotionRange.max;
+    const double before = s.edit.mix[i];
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
-    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f");
-    // Ctrl+click lets a user type any value; keep it within what the CLI accepts too.
-    s.edit.mix[i] = std::clamp(s.edit.mix[i], kEmotionRange.min, kEmotionRange.max);
-    app.undo_guard("slider " + name);
+    ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f",
+                        ImGuiSliderFlags_AlwaysClamp);
+    s.edit.mix = clamp_emotion(s.edit.mix);
+    undo_guard(app, "slider " + name, [&](Editable& e) { e.mix[i] = before; });
     app.layout.item(layout_prefix + name);
   }
 }

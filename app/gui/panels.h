@@ -1,7 +1,10 @@
 #pragma once
 // The four jobs of the window, each a small struct with a side panel (tools) and a
-// main area (images). They edit the app only through App's helpers and commands.
+// main area (images). Buttons and menus run App's commands; direct manipulation
+// (dragging points and sliders, ticking display options) edits app.state in place and
+// records the undo step itself (App::record, undo_guard).
 
+#include <functional>
 #include <string>
 
 #include <imgui.h>
@@ -12,6 +15,7 @@
 namespace mien::gui {
 
 class App;
+struct Editable;
 
 /// Guided placement of the FCPs on the open photo.
 struct AnnotatePanel {
@@ -58,6 +62,10 @@ struct TeachPanel {
 
 /// The schematic face of the guided placement, `next` lit. Size in screen points.
 void draw_schematic_face(const App& app, int next, ImVec2 size);
+
+/// After an ImGui widget that edits app.state.edit: one drag or typing session = one undo
+/// step. `revert` undoes what the widget changed in this frame (App::edit_session).
+void undo_guard(App& app, const std::string& label, const std::function<void(Editable&)>& revert);
 
 /// The six emotion sliders (paper order) over the shared slider state, one undo step
 /// per drag; `layout_prefix` names them for --print-layout ("mix.slider.").

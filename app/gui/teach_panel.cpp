@@ -33,7 +33,7 @@ void label(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
 }  // namespace
 
 void TeachPanel::draw_side(App& app) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   ImGui::TextUnformatted("Teach");
   ImGui::Separator();
   ImGui::TextWrapped(
@@ -66,27 +66,27 @@ void TeachPanel::draw_side(App& app) {
 }
 
 void TeachPanel::draw_main(App& app, ImVec2 size) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   if (!s.face.has_image()) {
     ImGui::TextWrapped("Open a photo first.");
     return;
   }
   const EmotionVector emotion = MixPanel::shown_emotion(app);
-  const bool ok = show_synthesized && app.live.update(*app.warp, s.face, s.edit.points, s.model, emotion, s.options.stats);
+  const bool ok = show_synthesized && app.live.update(app.warp_renderer(), s.face, s.edit.points, s.model, emotion, s.options.stats);
   const float chart_h = std::clamp(size.y * 0.36f, 140.0f, 320.0f);
   const bool hovered = image.place("##teach", ImVec2(size.x, size.y - chart_h), s.face.image.width, s.face.image.height);
   image.view.navigate(hovered);
   app.layout.view("teach", image.view);
   try {
-    app.live.ensure_source(*app.warp, s.face);
+    app.live.ensure_source(app.warp_renderer(), s.face);
     image.compose([&](const gl::ViewTransform& t) {
-      if (ok) app.warp->draw_result(t, image.view.scale < 1.0f);
-      else app.warp->draw_source(t, image.view.scale < 1.0f);
+      if (ok) app.warp_renderer().draw_result(t, image.view.scale < 1.0f);
+      else app.warp_renderer().draw_source(t, image.view.scale < 1.0f);
       gl::OverlayScene scene;
       scene.points = ok ? app.live.synthesized() : s.edit.points;
       gl::OverlayOptions options;
       options.point_radius = 3.0f;
-      app.overlay->draw(scene, options, t);
+      app.overlay_renderer().draw(scene, options, t);
     });
   } catch (const std::exception& e) {
     s.messages.error(e.what());

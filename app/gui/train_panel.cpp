@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "gui/app.h"
+#include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/rbf.h"
 
@@ -52,7 +53,7 @@ void section(const char* title) {
 }  // namespace
 
 void TrainPanel::train(App& app, const std::string& kind_arg) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   last_error.clear();
   const std::vector<std::string> kinds = model_kinds();
   try {
@@ -80,7 +81,7 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
 }
 
 void TrainPanel::draw_side(App& app) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   ImGui::TextUnformatted("Train");
   ImGui::Separator();
   if (!s.training_doc.loaded) {
@@ -148,7 +149,7 @@ void TrainPanel::draw_side(App& app) {
   section("Current model");
   ImGui::Text("%s", s.model.model ? s.model.label.c_str() : "(none)");
   if (s.model.report) {
-    const RbfTrainReport& r = *s.model.report;
+    const TrainReport& r = *s.model.report;
     ImGui::Text("samples        %zu", s.model.samples);
     ImGui::Text("sigma          %.4f", r.sigma);
     ImGui::Text("input distance %.4f .. %.4f", r.min_input_distance, r.max_input_distance);
@@ -160,7 +161,7 @@ void TrainPanel::draw_side(App& app) {
 }
 
 void TrainPanel::draw_main(App& app, ImVec2 size) {
-  AppState& s = app.s;
+  AppState& s = app.state;
   (void)size;
   if (!s.training_doc.loaded) {
     ImGui::TextWrapped(
@@ -206,14 +207,21 @@ void TrainPanel::draw_main(App& app, ImVec2 size) {
           for (std::size_t k = 0; k < kEmotionCount; ++k) {
             if (k > 0) ImGui::SameLine();
             ImGui::SetNextItemWidth(w);
-            const double lo = 0.0, hi = 1.0;
+            const double lo = kLabelRange.min, hi = kLabelRange.max;  // what training accepts
             const std::string label = "##" + std::string(kEmotionNames[k]);
             const std::string format = std::string(kEmotionNames[k]).substr(0, 3) + " %.1f";
-            if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &entry.emotion[k], &lo, &hi, format.c_str())) {
+            const double before = entry.emotion[k];
+            const bool was_labelled = entry.labelled;
+            if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &entry.emotion[k], &lo, &hi, format.c_str(),
+                                    ImGuiSliderFlags_AlwaysClamp)) {
               entry.labelled = true;
               app.training_changed();
             }
-            app.undo_guard("label " + std::string(kEmotionNames[k]));
+            undo_guard(app, "label " + std::string(kEmotionNames[k]), [&](Editable& e) {
+              ExpressiveEntry& was = e.training.subjects[si].expressive[ei];
+              was.emotion[k] = before;
+              was.labelled = was_labelled;
+            });
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(kEmotionNames[k]).c_str());
           }
           ImGui::TableNextColumn();

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Measures the frame time while a slider is dragged, on the bundled face scaled to
-# 1024x1024 (issue 4: "fluid at 1024^2 photos"). Not a test (no timing is asserted):
+# 1024x1024 (the README's "Measured" table: the app during a slider drag). Not a test (no timing is asserted):
 # prints the app's --stats lines for the report.
 #   tests/gui/frame_time_1024.sh BUILD/mien
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""GUI test, driven as a user would drive the app (issue 4).
+"""GUI test, driven as a user would drive the app.
 
 Under Xvfb: start `mien` on a copy of the bundled photo WITHOUT its annotation, place
 all 30 FCPs by synthetic mouse clicks (xdotool), open Mix, drag the "happy" slider,

@@ -1,6 +1,6 @@
-// The app's logic that needs no window: command scripts, undo, flags, presets, file
-// kinds and names, recent files, loading and saving a face. (The window itself is
-// tested by gui_annotate_mix.py under Xvfb.)
+// The small parts the app is made of, without a window: command scripts, undo, flags,
+// presets, file kinds and names, recent files, loading and saving a face. (App itself:
+// test_app.cpp; the window: tests/gui under Xvfb.)
 #include <fstream>
 
 #include "gui/app_options.h"
@@ -33,8 +33,8 @@ TEST_CASE("CommandRegistry runs enabled commands only and reports the others") {
   CommandRegistry r;
   std::string got;
   bool enabled = false;
-  r.add({"a.run", "Run", "", [&](const std::string& arg) { got += "a(" + arg + ")"; }, {}});
-  r.add({"b.gated", "Gated", "", [&](const std::string&) { got += "b"; }, [&] { return enabled; }});
+  r.add({"a.run", "Run", {}, [&](const std::string& arg) { got += "a(" + arg + ")"; }, {}});
+  r.add({"b.gated", "Gated", {}, [&](const std::string&) { got += "b"; }, [&] { return enabled; }});
   CHECK(r.run("a.run", "x"));
   CHECK_FALSE(r.run("b.gated"));
   CHECK_FALSE(r.run("nope"));
@@ -77,10 +77,10 @@ TEST_CASE("parse_app_options: files, flags, and errors for bad ones") {
   CHECK(o.autosave);
   CHECK(o.layout_file == "l.json");
   CHECK(o.start_view == "teach");
-  CHECK_THROWS_AS(parse_app_options({"--window-size", "1024"}), Error);
-  CHECK_THROWS_AS(parse_app_options({"--window-size", "0x10"}), Error);
-  CHECK_THROWS_AS(parse_app_options({"--print-layout"}), Error);
-  CHECK_THROWS_AS(parse_app_options({"--frobnicate"}), Error);
+  CHECK_THROWS_AS(parse_app_options({"--window-size", "1024"}), UsageError);
+  CHECK_THROWS_AS(parse_app_options({"--window-size", "0x10"}), UsageError);
+  CHECK_THROWS_AS(parse_app_options({"--print-layout"}), UsageError);
+  CHECK_THROWS_AS(parse_app_options({"--frobnicate"}), UsageError);
 }
 
 TEST_CASE("figure2_presets: the paper's Figure 2 cases") {

@@ -1,0 +1,284 @@
+// App: opening and saving files (photos, annotations, training sets, models), recent
+// files, autosave, and the training set's photos. Problems become messages, never throws.
+#include <system_error>
+
+#include "gui/app.h"
+#include "mien/error.h"
+#include "mien/paths.h"
+#include "mien/point_checks.h"
+
+namespace mien::gui {
+namespace fs = std::filesystem;
+
+fs::path App::dialog_dir() const {
+  if (state.face.has_image() && !is_bundled(state.face.image_path)) return state.face.image_path.parent_path();
+  std::error_code ec;
+  return fs::current_path(ec);
+}
+
+void App::open_face(LoadedFace loaded) {
+  state.face = std::move(loaded.doc);
+  // Never reused, even by another App in the same process: the renderer re-uploads on a change.
+  static int image_revisions = 0;
+  state.face.image_revision = ++image_revisions;
+  state.edit.points = loaded.points;
+  state.annotate = {};
+  fit_views();
+  state.last_autosaved_points = state.edit.points;
+  state.autosave_offer.clear();
+  if (!loaded.autosave.empty() && state.options.autosave_prompt) state.autosave_offer = loaded.autosave.string();
+  state.view = state.face_complete() ? (state.view == View::annotate || state.view == View::train ? View::mix : state.view)
+                             : View::annotate;
+  state.messages.info("opened " + state.face.image_path.filename().string() + " (" + std::to_string(state.edit.points.size()) +
+                  "/" + std::to_string(state.schema->size()) + " points)");
+}
+
+void App::open_path(const fs::path& path) {
+  try {
+    switch (classify_file(path)) {
+      case FileKind::photo: {
+        LoadedFace loaded = load_face_from_photo(path, *state.schema);
+        open_face(std::move(loaded));
+        break;
+      }
+      case FileKind::annotation: {
+        LoadedFace loaded = load_face_from_annotation(path, *state.schema);
+        open_face(std::move(loaded));
+        break;
+      }
+      case FileKind::point_file: {
+        // A point file on its own opens the photo beside it with the same stem.
+        fs::path photo;
+        for (const char* ext : {".png", ".jpg", ".jpeg", ".PNG", ".JPG"}) {
+          fs::path candidate = path;
+          candidate.replace_extension(ext);
+          std::error_code ec;
+          if (fs::exists(candidate, ec)) {
+            photo = candidate;
+            break;
+          }
+        }
+        if (photo.empty()) throw FileError(path.string(), "no photo with the same name beside it to annotate");
+        LoadedFace loaded = load_face_from_photo(photo, *state.schema);
+        loaded.points = import_points(path, *state.schema);
+        check_points_fit(loaded.points, loaded.doc.image, path.string());
+        open_face(std::move(loaded));
+        break;
+      }
+      case FileKind::training_set: {
+        TrainingSet set = read_training_set(path, *state.schema);
+        state.edit.training = std::move(set);
+        state.training_doc.loaded = true;
+        std::error_code ec;
+        state.training_doc.path = fs::absolute(path, ec);
+        state.training_doc.saved_revision = ++state.edit.training_revision;
+        state.view = View::train;
+        state.messages.info("opened training set " + path.filename().string());
+        break;
+      }
+      case FileKind::model: {
+        load_model_file(path);
+        return;
+      }
+      case FileKind::unknown:
+        throw FileError(path.string(), "not a photo (.png, .jpg), annotation (.json, .pts, .tem), training set or model");
+    }
+    if (!is_bundled(path)) {
+      if (std::string problem = state.recent.add(path); !problem.empty()) state.messages.info(problem);
+    }
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::load_model_file(const fs::path& path) {
+  try {
+    state.model.model = load_model(path);
+    state.model.label = path.filename().string();
+    state.model.report.reset();
+    state.model.notes.clear();
+    ++state.model.revision;
+    state.messages.info("model " + path.filename().string() + " (" + state.model.model->kind() + ") loaded");
+    if (!is_bundled(path)) state.recent.add(path);
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::remove_autosave() {
+  if (!state.face.has_image()) return;
+  std::error_code ec;
+  fs::remove(autosave_path_for(state.face.annotation_path), ec);
+}
+
+void App::save_face_as(const fs::path& path) {
+  try {
+    fs::path target = path;
+    if (target.extension() != ".json") target += ".json";
+    save_face_annotation(target, state.face.image_path, state.edit.points);
+    remove_autosave();
+    state.face.annotation_path = fs::absolute(target);
+    state.face.saved_points = state.edit.points;
+    state.recent.add(target);
+    state.messages.info("saved " + target.string());
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::save_training_as(const fs::path& path) {
+  try {
+    write_training_set(path, state.edit.training, true);
+    state.training_doc.path = fs::absolute(path);
+    state.training_doc.saved_revision = state.edit.training_revision;
+    state.recent.add(path);
+    state.messages.info("saved training set " + path.string());
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+bool App::save_all() {
+  bool all_saved = true;
+  if (state.face.has_image()) {
+    if (is_bundled(state.face.annotation_path) || state.face.annotation_path.empty()) {
+      if (state.face_dirty()) {
+        commands.run("file.save-as");
+        all_saved = false;
+      }
+    } else {
+      try {
+        save_face_annotation(state.face.annotation_path, state.face.image_path, state.edit.points);
+        remove_autosave();
+        state.face.saved_points = state.edit.points;
+        state.messages.info("saved " + state.face.annotation_path.string());
+      } catch (const std::exception& e) {
+        state.messages.error(e.what());
+        all_saved = false;
+      }
+    }
+  }
+  if (state.training_dirty()) {
+    if (state.training_doc.path.empty() || is_bundled(state.training_doc.path)) {
+      dialog.open("Save training set", FileDialog::Mode::save, {".json"}, dialog_dir(),
+                  [this](const fs::path& p) { save_training_as(p); }, "training.json");
+      all_saved = false;
+    } else {
+      save_training_as(state.training_doc.path);
+      all_saved = all_saved && !state.training_dirty();
+    }
+  }
+  return all_saved && !state.dirty();
+}
+
+void App::open_training_photo(int subject_index, int entry) {
+  auto& subjects = state.edit.training.subjects;
+  if (subject_index < 0 || subject_index >= static_cast<int>(subjects.size())) return;
+  const Subject& subject = subjects[static_cast<std::size_t>(subject_index)];
+  const fs::path base = state.training_doc.path.empty() ? fs::current_path() : state.training_doc.path.parent_path();
+  const Annotation& a = entry < 0 ? subject.neutral : subject.expressive[static_cast<std::size_t>(entry)].annotation;
+  const fs::path rel = entry < 0 ? subject.neutral_path : subject.expressive[static_cast<std::size_t>(entry)].annotation_path;
+  try {
+    const fs::path annotation = rel.empty() ? fs::path() : (rel.is_absolute() ? rel : base / rel);
+    fs::path image = a.image;
+    if (!image.empty() && !image.is_absolute())
+      image = (annotation.empty() ? base : annotation.parent_path()) / image;
+    if (image.empty()) throw FileError(annotation.string(), "names no photo");
+    LoadedFace loaded;
+    loaded.doc.image_path = image.lexically_normal();
+    loaded.doc.image = load_image(loaded.doc.image_path);
+    loaded.doc.annotation_path = annotation.empty() ? annotation_path_for(loaded.doc.image_path) : annotation;
+    loaded.points = a.points;
+    std::error_code ec;
+    loaded.doc.saved_points = fs::exists(loaded.doc.annotation_path, ec) ? a.points : Shape{};
+    loaded.doc.training_subject = subject_index;
+    loaded.doc.training_entry = entry;
+    open_face(std::move(loaded));
+    state.view = View::annotate;
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::add_training_subject(const fs::path& photo) {
+  try {
+    LoadedFace face = load_face_from_photo(photo, *state.schema);  // validates the photo
+    Subject subject;
+    subject.id = photo.stem().string();
+    subject.neutral_path = face.doc.annotation_path;
+    subject.neutral.points = face.points;
+    subject.neutral.image = photo.filename();
+    record("add subject " + subject.id);
+    if (!state.training_doc.loaded) {
+      state.training_doc = TrainingDocument{};
+      state.training_doc.loaded = true;
+      state.training_doc.saved_revision = -1;
+    }
+    state.edit.training.subjects.push_back(std::move(subject));
+    training_changed();
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::add_expressive_photo(int subject, const fs::path& photo) {
+  try {
+    if (subject < 0 || subject >= static_cast<int>(state.edit.training.subjects.size()))
+      throw Error("add an expressive photo: there is no subject " + std::to_string(subject));
+    LoadedFace face = load_face_from_photo(photo, *state.schema);
+    ExpressiveEntry entry;
+    entry.annotation_path = face.doc.annotation_path;
+    entry.annotation.points = face.points;
+    entry.annotation.image = photo.filename();
+    record("add expressive photo " + photo.filename().string());
+    state.edit.training.subjects[static_cast<std::size_t>(subject)].expressive.push_back(std::move(entry));
+    training_changed();
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+
+void App::import_points_file(const fs::path& p) {
+  try {
+    Shape pts = import_points(p, *state.schema);
+    check_points_fit(pts, state.face.image, p.string());
+    record("import " + p.filename().string());
+    state.edit.points = std::move(pts);
+    points_changed();
+    state.messages.info("imported " + std::to_string(state.edit.points.size()) + " points from " + p.filename().string());
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::export_points(const fs::path& p) {
+  try {
+    if (!state.face_complete()) throw Error("export needs all " + std::to_string(state.schema->size()) + " points");
+    write_point_file(p, state.edit.points);
+    state.messages.info("exported " + p.string());
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::restore_autosave() {
+  try {
+    Shape pts = import_points(state.autosave_offer, *state.schema);
+    record("restore autosave");
+    state.edit.points = std::move(pts);
+    points_changed();
+    state.messages.info("restored the autosave (not yet saved)");
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+  state.autosave_offer.clear();
+}
+
+void App::discard_autosave() {
+  std::error_code ec;
+  fs::remove(state.autosave_offer, ec);
+  state.autosave_offer.clear();
+}
+
+}  // namespace mien::gui

@@ -1,0 +1,264 @@
+#include "gui/chrome.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "gui/app.h"
+#include "gui/presets.h"
+
+namespace mien::gui {
+namespace {
+
+void menu_item(App& app, const std::string& name) {
+  const Command* c = app.commands.find(name);
+  if (!c) return;
+  const std::string shortcut = c->shortcut_text();
+  if (ImGui::MenuItem(c->label.c_str(), shortcut.empty() ? nullptr : shortcut.c_str(), false,
+                      app.commands.is_enabled(name)))
+    app.commands.run(name);
+}
+
+/// Edit > Undo / Redo name the step they would take.
+void undo_item(App& app, const std::string& name, bool possible, const std::string& step) {
+  const Command* c = app.commands.find(name);
+  if (!c) return;
+  const std::string label = possible ? c->label + " " + step : c->label;
+  if (ImGui::MenuItem(label.c_str(), c->shortcut_text().c_str(), false, possible)) app.commands.run(name);
+}
+
+void draw_menu_bar(App& app) {
+  if (!ImGui::BeginMenuBar()) return;
+  AppState& state = app.state;
+  auto item = [&app](const char* name) { menu_item(app, name); };
+  if (ImGui::BeginMenu("File")) {
+    item("file.open");
+    if (ImGui::BeginMenu("Open recent", !state.recent.entries().empty())) {
+      for (const std::string& r : state.recent.entries())
+        if (ImGui::MenuItem(r.c_str())) {
+          std::string path = r;  // open_path may reorder the list we iterate
+          ImGui::EndMenu();
+          ImGui::EndMenu();
+          ImGui::EndMenuBar();
+          app.open_path(path);
+          return;
+        }
+      ImGui::Separator();
+      item("file.clear-recent");
+      ImGui::EndMenu();
+    }
+    item("file.save");
+    item("file.save-as");
+    ImGui::Separator();
+    item("file.import-points");
+    item("file.export-pts");
+    item("file.export-tem");
+    ImGui::Separator();
+    item("train.new");
+    item("train.open");
+    item("train.open-default");
+    item("train.save-as");
+    item("model.load");
+    item("model.save");
+    ImGui::Separator();
+    item("mix.export-frame");
+    item("mix.export-animation");
+    ImGui::Separator();
+    item("file.quit");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    undo_item(app, "edit.undo", state.undo.can_undo(), state.undo.can_undo() ? state.undo.undo_label() : "");
+    undo_item(app, "edit.redo", state.undo.can_redo(), state.undo.can_redo() ? state.undo.redo_label() : "");
+    ImGui::Separator();
+    item("edit.remove-last-point");
+    item("edit.replace-selected");
+    item("edit.clear-points");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    item("view.annotate");
+    item("view.train");
+    item("view.mix");
+    item("view.teach");
+    ImGui::Separator();
+    item("view.fit");
+    item("view.side-by-side");
+    item("view.toggle-neutral");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Presets")) {
+    item("mix.reset");
+    for (const Preset& p : figure2_presets()) {
+      if (p.id == "happy-1.0" || p.id == "happy+sad") ImGui::Separator();
+      item(("mix.preset." + p.id).c_str());
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::TextUnformatted("Commands (for --exec and key bindings):");
+    for (const auto& [name, c] : app.commands.all())
+      ImGui::Text("%-28s %-22s %s", name.c_str(), c.shortcut_text().c_str(), c.label.c_str());
+    ImGui::EndMenu();
+  }
+  ImGui::EndMenuBar();
+}
+
+/// The four views as tabs, each labelled with its command's shortcut.
+void draw_toolbar(App& app) {
+  for (View v : {View::annotate, View::train, View::mix, View::teach}) {
+    const std::string name = std::string("view.") + view_name(v);
+    const Command* c = app.commands.find(name);
+    const std::string label = app.commands.label_with_shortcut(c ? c->label : name, name);
+    const bool active = app.state.view == v;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(label.c_str())) app.commands.run(name);
+    app.layout.item(std::string("tab.") + view_name(v));
+    if (active) ImGui::PopStyleColor();
+    ImGui::SameLine();
+  }
+  ImGui::TextDisabled("|  %s", app.title().c_str());
+}
+
+void draw_status_bar(App& app) {
+  ImGui::Separator();
+  const FrameStats& st = app.state.stats;
+  ImGui::Text("%s", app.state.messages.status.c_str());
+  char right[160];
+  std::snprintf(right, sizeof right,
+                "points %zu/%zu  |  frame %.1f ms (while warping: avg %.1f, max %.1f)  model+warp %.1f ms",
+                app.state.edit.points.size(), app.state.schema->size(), st.cost_ms, st.avg_cost_ms, st.max_cost_ms,
+                app.live.warp_ms());
+  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 16.0f, 300.0f));
+  ImGui::TextDisabled("%s", right);
+}
+
+// ImGui 1.86 indexes keys by the backend's (GLFW's) key codes.
+bool dismissed() { return ImGui::IsKeyPressed(GLFW_KEY_ENTER) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE); }
+
+void draw_modals(App& app) {
+  AppState& state = app.state;
+  if (!state.messages.pending_error.empty() && !ImGui::IsPopupOpen("Problem")) ImGui::OpenPopup("Problem");
+  if (ImGui::BeginPopupModal("Problem", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(560.0f);
+    ImGui::TextUnformatted(state.messages.pending_error.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK", ImVec2(120, 0)) || dismissed()) {
+      state.messages.pending_error.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  if (!state.autosave_offer.empty() && !ImGui::IsPopupOpen("Restore autosave?")) ImGui::OpenPopup("Restore autosave?");
+  if (ImGui::BeginPopupModal("Restore autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("An autosave newer than the saved annotation exists:\n%s", state.autosave_offer.c_str());
+    if (ImGui::Button("Restore")) {
+      app.restore_autosave();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard it")) {
+      app.discard_autosave();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Not now")) {
+      state.autosave_offer.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  if (app.unsaved_prompt) {
+    ImGui::OpenPopup("Unsaved changes");
+    app.unsaved_prompt = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("There are unsaved changes:");
+    if (state.face_dirty()) ImGui::BulletText("annotation of %s", state.face.image_path.filename().string().c_str());
+    if (state.training_dirty()) ImGui::BulletText("the training set");
+    if (ImGui::Button("Save and quit")) {
+      ImGui::CloseCurrentPopup();
+      if (app.save_all()) app.commands.run("file.quit-discard");
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving")) {
+      app.commands.run("file.quit-discard");
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+/// What the GUI tests read back (--print-layout): the view, title, status and sliders.
+void report_layout(App& app) {
+  const AppState& state = app.state;
+  app.layout.text("view", view_name(state.view));
+  app.layout.text("title", app.title());
+  app.layout.text("status", state.messages.status);
+  app.layout.value("placed", static_cast<double>(state.edit.points.size()));
+  app.layout.value("frame", app.frame_index());
+  for (std::size_t i = 0; i < kEmotionCount; ++i)
+    app.layout.value("mix." + std::string(kEmotionNames[i]), state.edit.mix[i]);
+  const ImGuiIO& io = ImGui::GetIO();
+  app.layout.end_frame(static_cast<int>(io.DisplaySize.x), static_cast<int>(io.DisplaySize.y));
+}
+
+}  // namespace
+
+void draw_frame(App& app, double now) {
+  app.begin_frame(now);
+  const ImGuiIO& io = ImGui::GetIO();
+  app.dispatch_keys(app.dialog.is_open() || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId), io.WantTextInput);
+
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(io.DisplaySize);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+  ImGui::Begin("mien", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::PopStyleVar();
+  draw_menu_bar(app);
+  draw_toolbar(app);
+
+  const float status_h = ImGui::GetFrameHeightWithSpacing();
+  const float side_w = 350.0f;
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImGui::BeginChild("side", ImVec2(side_w, avail.y - status_h), true);
+  switch (app.state.view) {
+    case View::annotate: app.annotate_panel.draw_side(app); break;
+    case View::train: app.train_panel.draw_side(app); break;
+    case View::mix: app.mix_panel.draw_side(app); break;
+    case View::teach: app.teach_panel.draw_side(app); break;
+  }
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginChild("main", ImVec2(0, avail.y - status_h), false,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  const ImVec2 main_size = ImGui::GetContentRegionAvail();
+  switch (app.state.view) {
+    case View::annotate: app.annotate_panel.draw_main(app, main_size); break;
+    case View::train: app.train_panel.draw_main(app, main_size); break;
+    case View::mix: app.mix_panel.draw_main(app, main_size); break;
+    case View::teach: app.teach_panel.draw_main(app, main_size); break;
+  }
+  ImGui::EndChild();
+  draw_status_bar(app);
+  draw_modals(app);
+  app.dialog.draw();
+  ImGui::End();
+
+  report_layout(app);
+  app.end_frame();
+}
+
+void undo_guard(App& app, const std::string& label, const std::function<void(Editable&)>& revert) {
+  app.edit_session(label, ImGui::IsItemActivated(), ImGui::IsItemDeactivatedAfterEdit(), ImGui::IsItemDeactivated(),
+                   revert);
+}
+
+}  // namespace mien::gui
