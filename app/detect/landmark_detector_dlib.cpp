@@ -65,7 +65,7 @@ std::vector<DetectedFace> detect_faces(const Image& image) {
   for (const auto& d : dets) {
     const auto shape = m.predictor(grey, d.rect);
     DetectedFace f;
-    // dlib puts pixel centres at integers; mien at +0.5 (design.md): convert here, once.
+    // dlib puts pixel centres at integers; mien at +0.5 (core/include/mien/types.h): convert here, once.
     for (unsigned i = 0; i < shape.num_parts(); ++i)
       f.ibug68.push_back({static_cast<double>(shape.part(i).x()) + 0.5, static_cast<double>(shape.part(i).y()) + 0.5});
     f.fcp30 = map_to_fcp30(f.ibug68, PointLayout::ibug68);
