@@ -53,7 +53,8 @@ std::vector<TrainingSample> degree_samples(unsigned seed = 1) {
       t.emotion = single(e, d);
       t.displacement.resize(kOutputs);
       for (std::size_t c = 0; c < kOutputs; ++c) t.displacement[c] = std::pow(d, 1.5) * p[e][c];
-      t.source = "samples[" + std::to_string(s.size()) + "] (" + (e == 0 ? "measured" : "authored") + ")";
+      t.origin = e == 0 ? "measured" : "authored";  // what the model file counts
+      t.source = "samples[" + std::to_string(s.size()) + "] (" + t.origin + ")";
       s.push_back(t);
     }
   return s;
