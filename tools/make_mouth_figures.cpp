@@ -1,5 +1,6 @@
-// Remakes docs/figures/mouth_interior_*.png: opened mouths on London neutral faces and
-// on the bundled astronaut, without and with the mouth-interior layer (issue 9).
+// Remakes docs/figures/mouth_interior_before_after.png (opened mouths on London neutral
+// faces and on the bundled astronaut, without and with the mouth-interior layer, issue 9)
+// and docs/figures/mouth_interior_london.png (18 more London faces, with the layer).
 //
 //   make_mouth_figures <data dir (data/)> <output dir (docs/figures)> [subject ...]
 //
@@ -54,12 +55,12 @@ struct Case {
 };
 
 void sheet(const std::vector<std::pair<Image, Shape>>& faces, const std::vector<std::string>& names,
-           const ExpressionModel& model, const std::string& path, bool with_before) {
+           const ExpressionModel& model, const std::string& path, bool with_before, int tile) {
   const std::vector<Case> cases = {{"surprised=1", true, {0, 0, 0, 0, 1, 0}},
                                    {"fear=1", true, {0, 0, 0, 1, 0, 0}},
                                    {"happy=1", true, {1, 0, 0, 0, 0, 0}},
                                    {"jaw opened", false, {}}};
-  const int tile = 150, label_h = 18, gap = 4;
+  const int label_h = 18, gap = 4;
   const int per_case = with_before ? 2 : 1;
   const int columns = 1 + per_case * static_cast<int>(cases.size());
   Image canvas(columns * (tile + gap), label_h + static_cast<int>(faces.size()) * (tile + gap), 3, 255);
@@ -118,7 +119,16 @@ int main(int argc, char** argv) {
       faces.emplace_back(load_image(set.image_path(*r)), r->points);
       names.push_back(subject);
     }
-    sheet(faces, names, *model, out + "/mouth_interior_before_after.png", true);
+    sheet(faces, names, *model, out + "/mouth_interior_before_after.png", true, 150);
+    // Many faces, with the layer only: the interior on every kind of face in the set.
+    std::vector<std::pair<Image, Shape>> many;
+    std::vector<std::string> many_names;
+    const auto pairs = set.pairs("dlib");
+    for (std::size_t k = 1; k < pairs.size() && many.size() < 18; k += 4) {
+      many.emplace_back(load_image(set.image_path(*pairs[k].neutral)), pairs[k].neutral->points);
+      many_names.push_back(pairs[k].neutral->subject);
+    }
+    sheet(many, many_names, *model, out + "/mouth_interior_london.png", false, 120);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_mouth_figures: %s\n", e.what());

@@ -236,7 +236,7 @@ TeethTable tabulate_teeth(std::size_t samples, double length) {
     const double u = length > 0 ? std::min(static_cast<double>(i) * kTableStep / length, 1.0) : 0.5;
     const double c = std::abs(2.0 * u - 1.0);  // 0 at the midline, 1 at a corner
     t.arch[i] = std::pow(std::max(0.0, 1.0 - c * c), 0.35);
-    t.corridor[i] = 1.0 - 0.6 * std::pow(c, 2.2);
+    t.corridor[i] = 1.0 - 0.85 * smoothstep(0.5, 1.0, c);  // the buccal corridor: dark at the corners
     tooth_profile(upper, u, length, 0.2, t.upper_gap[i], &t.upper_edge[i]);
     tooth_profile(lower, u, length, 0.25, t.lower_gap[i], nullptr);
   }
@@ -447,7 +447,11 @@ ImageLayer draw_mouth_interior(const Image& photo, const FaceRig& rig, const Sha
         const double height = std::min(teeth_height * teeth.arch[i], kTeethFillOfGap * gap) * teeth.upper_edge[i];
         const double cover = clamp01(height - from_top + 0.5);
         const double lip_shadow = 0.8 + 0.2 * smoothstep(0.0, 2.0, from_top);
-        colour = mix(colour, scale(tones.teeth, teeth.corridor[i] * teeth.upper_gap[i] * lip_shadow), cover);
+        Rgb tooth = scale(tones.teeth, teeth.corridor[i] * teeth.upper_gap[i] * lip_shadow);
+        // The incisal edge is thinner enamel: a little darker and cooler than the crown.
+        const double tip = 0.5 * smoothstep(0.65 * height, height, from_top);
+        tooth = mix(tooth, {tooth[0] * 0.82, tooth[1] * 0.85, tooth[2] * 0.9}, tip);
+        colour = mix(colour, tooth, cover);
       } else {
         // The photo's own interior, carried by the upper lip, where it falls inside the
         // neutral opening (half a pixel short of its lower lip, which is not interior).
