@@ -155,10 +155,11 @@ TEST_CASE("GL mouth interior matches the CPU on London faces (surprised, fear, h
       const FaceRig rig = build_face_rig(pair.neutral->points, photo.width, photo.height);
       const SynthesizedFace face = c.jaw > 0 ? deform_face(rig, mien::test::open_jaw(pair.neutral->points, c.jaw))
                                              : synthesize_face(rig, *model, c.emotion);
-      if (c.jaw > 0 && !face.foldovers.empty()) {
-        // The explicit shape drops the lower lip onto the chin's triangles on most faces;
-        // where folded triangles overlap, the two paths may pick different ones along
-        // shared edges (up to 61 levels measured): the warp's matter, not the layer's.
+      if (!face.foldovers.empty()) {
+        // The explicit shape drops the lower lip onto the chin's triangles on 7 of 23
+        // faces (the model's expressions on none, today); where folded triangles overlap,
+        // the two paths may pick different ones along shared edges (up to 61 levels
+        // measured): the warp's matter (reported to the user), not the layer's.
         ++folded;
         continue;
       }
@@ -182,7 +183,7 @@ TEST_CASE("GL mouth interior matches the CPU on London faces (surprised, fear, h
       worst = std::max({worst, p.max_difference, m.max_difference});
     }
     CHECK(mouth_total.percent() >= kMinPercentWithinOne);
-    if (c.jaw > 0) CHECK(with_layer + folded == (pairs.size() + 2) / 3);
+    CHECK(with_layer + folded == (pairs.size() + 2) / 3);  // every measured face opens
     CHECK(with_layer >= 10);  // most faces really open (and do not fold)
     MESSAGE(std::setprecision(6) << std::string(c.name) << ": " << with_layer << " faces with a mouth layer ("
                                  << folded << " skipped for fold-overs); warped pixels "
