@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     const FaceSet set = FaceSet::load(std::string(data) + "/london");
     std::vector<std::pair<Image, Shape>> faces;
     std::vector<std::string> names;
-    faces.emplace_back(load_image(asset_path(kDefaultFace)), read_annotation(asset_path(kDefaultFacePoints)).points);
+    faces.emplace_back(load_image(asset_path("faces/astronaut.png")), read_annotation(asset_path("faces/astronaut.fcp.json")).points);
     names.push_back("astronaut");
     for (const std::string& subject : subjects) {
       const FaceRecord* r = set.find(subject, "neutral", "dlib");

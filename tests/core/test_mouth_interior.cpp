@@ -298,8 +298,8 @@ TEST_CASE("mouth interior: opened mouths on London faces no longer show stretche
 }
 
 TEST_CASE("mouth interior: the astronaut's visible teeth keep their height when her mouth opens") {
-  const Image photo = load_image(asset_path(kDefaultFace));
-  const Shape neutral = read_annotation(asset_path(kDefaultFacePoints)).points;
+  const Image photo = load_image(asset_path("faces/astronaut.png"));
+  const Shape neutral = read_annotation(asset_path("faces/astronaut.fcp.json")).points;
   const FaceRig rig = build_face_rig(neutral, photo.width, photo.height);
   // The teeth's height: teeth_rows from the lips' mean luma (0) to the brightest pixel of
   // the neutral opening's centre column (1), averaged over the mouth's middle 17 columns,

@@ -197,8 +197,8 @@ TEST_CASE("GL mouth interior matches the CPU on the astronaut, colour and grey")
   test::context();
   for (int channels : {3, 1}) {
     CAPTURE(channels);
-    const Image photo = load_image(asset_path(kDefaultFace), channels);
-    const Shape neutral = read_annotation(asset_path(kDefaultFacePoints)).points;
+    const Image photo = load_image(asset_path("faces/astronaut.png"), channels);
+    const Shape neutral = read_annotation(asset_path("faces/astronaut.fcp.json")).points;
     const FaceRig rig = build_face_rig(neutral, photo.width, photo.height);
     const SynthesizedFace face = deform_face(rig, mien::test::open_jaw(neutral, 0.25));
     const ImageLayer layer = mouth_interior_layer(photo, rig, face);
