@@ -77,6 +77,10 @@ target_include_directories(mien_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_gui PUBLIC mien_core mien_gl mien_detect PkgConfig::IMGUI
   PRIVATE mien_imgui_backends mien_glad PkgConfig::GLFW mien_warnings)
 
+# `mien teach` renders the app's Teach page headless: the one CLI command that uses the GUI
+# library (the GUI never uses the CLI).
+target_link_libraries(mien_cli PRIVATE mien_gui)
+
 add_executable(mien main.cpp)
 target_link_libraries(mien PRIVATE mien_cli mien_gui mien_warnings)
 set_target_properties(mien PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

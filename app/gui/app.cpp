@@ -134,7 +134,6 @@ void App::fit_views() {
   annotate_panel.image.view.fit_pending = true;
   mix_panel.neutral.view.fit_pending = true;
   mix_panel.synthesized.view.fit_pending = true;
-  teach_panel.image.view.fit_pending = true;
 }
 
 void App::new_model(TrainResult result) {
@@ -206,7 +205,7 @@ void App::on_close_requested() {
 }
 
 bool App::busy() const {
-  return state.mix.playing || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
+  return state.mix.playing || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
 }
 
 void App::begin_frame(double t) {

@@ -219,6 +219,7 @@ void App::register_commands() {
   add("app.screenshot", "Screenshot of the window", {}, [this](const std::string& arg) {
     screenshot_path_ = arg.empty() ? "mien-screenshot.png" : arg;
   });
+  teach_panel.register_commands(*this);  // teach.next / previous / step / presenter / export
 }
 
 }  // namespace mien::gui

@@ -23,6 +23,8 @@ std::string key_name(int key) {
     case GLFW_KEY_ESCAPE: return "Esc";
     case GLFW_KEY_DELETE: return "Delete";
     case GLFW_KEY_SPACE: return "Space";
+    case GLFW_KEY_PAGE_DOWN: return "PgDn";
+    case GLFW_KEY_PAGE_UP: return "PgUp";
     default: return "key " + std::to_string(key);
   }
 }

@@ -18,6 +18,7 @@
 #include "gl/gl_loader.h"
 #include "gui/app.h"
 #include "gui/chrome.h"
+#include "gui/teach_fonts.h"
 #include "mien/error.h"
 
 namespace mien::gui {
@@ -90,6 +91,7 @@ int run_app(const std::vector<std::string>& args) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // layout is fixed by the app, not remembered
     ImGui::StyleColorsDark();
+    add_teach_fonts();  // the app's font stays first; the Teach page pushes its own
     glfwSetKeyCallback(window, on_key);
     imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(window, true);
     imgui_gl = ImGui_ImplOpenGL3_Init("#version 330");

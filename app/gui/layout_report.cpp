@@ -17,6 +17,14 @@ void LayoutReport::item(const std::string& name) {
   items_[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
 }
 
+void LayoutReport::rect(const std::string& name, ImVec2 min, ImVec2 size) {
+  if (enabled()) items_[name] = {min.x, min.y, size.x, size.y};
+}
+
+void LayoutReport::label(const std::string& text, ImVec2 text_size, ImVec2 box_min, ImVec2 box_size) {
+  if (enabled()) labels_.push_back({text, text_size.x, text_size.y, {box_min.x, box_min.y, box_size.x, box_size.y}});
+}
+
 void LayoutReport::end_frame(int window_w, int window_h) {
   if (!enabled()) return;
   nlohmann::json j;
@@ -32,11 +40,15 @@ void LayoutReport::end_frame(int window_w, int window_h) {
   for (const auto& [name, r] : items_) j["items"][name] = {r.x, r.y, r.w, r.h};
   for (const auto& [name, x] : values_) j["values"][name] = x;
   for (const auto& [name, t] : texts_) j["texts"][name] = t;
+  j["labels"] = nlohmann::json::array();
+  for (const Label& l : labels_)
+    j["labels"].push_back({{"text", l.text}, {"text_w", l.w}, {"text_h", l.h}, {"box", {l.box.x, l.box.y, l.box.w, l.box.h}}});
   std::string out = j.dump(1) + "\n";
   views_.clear();
   items_.clear();
   values_.clear();
   texts_.clear();
+  labels_.clear();
   if (out == last_written_) return;
   try {
     write_file_atomically(path_, out);

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -23,6 +24,11 @@ class LayoutReport {
   void view(const std::string& name, const ImageView& v);
   /// Records the last ImGui item's rectangle under `name`.
   void item(const std::string& name);
+  /// Records a screen rectangle under `name` (figures drawn without an ImGui item).
+  void rect(const std::string& name, ImVec2 min, ImVec2 size);
+  /// Records a drawn label: its text, measured size and the box it had to fit (the GUI
+  /// test checks text_w <= box_w and the box inside the window: nothing clipped).
+  void label(const std::string& text, ImVec2 text_size, ImVec2 box_min, ImVec2 box_size);
   void value(const std::string& name, double v) { values_[name] = v; }
   void text(const std::string& name, const std::string& v) { texts_[name] = v; }
 
@@ -36,6 +42,8 @@ class LayoutReport {
   std::map<std::string, Rect> items_;
   std::map<std::string, double> values_;
   std::map<std::string, std::string> texts_;
+  struct Label { std::string text; float w, h; Rect box; };
+  std::vector<Label> labels_;
   std::string last_written_;
 };
 

@@ -5,6 +5,7 @@
 // records the undo step itself (App::record, undo_guard).
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <imgui.h>
@@ -52,12 +53,22 @@ struct MixPanel {
   static EmotionVector shown_emotion(const App& app);
 };
 
-/// The face frame on the image and each training sample's contribution.
+class TeachView;
+
+/// The method as six steps (teach_view.h): step list, sliders and the step's controls
+/// at the side, the page in the main area; PgUp/PgDn step through it.
 struct TeachPanel {
-  ImagePanel image;
-  bool show_synthesized = true;
+  TeachPanel();
+  ~TeachPanel();
+  std::unique_ptr<TeachView> view;
+  /// teach.next / teach.previous / teach.step N / teach.presenter / teach.export PNG, and their keys.
+  void register_commands(App& app);
   void draw_side(App& app);
   void draw_main(App& app, ImVec2 size);
+  /// True while the page animates (the app keeps drawing frames).
+  bool busy(double now) const;
+  /// Writes the current step as a PNG (the page alone, as on screen).
+  void export_png(App& app, const std::string& path);
 };
 
 /// The schematic face of the guided placement, `next` lit. Size in screen points.

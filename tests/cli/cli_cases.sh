@@ -163,6 +163,19 @@ sheet_and_eval)
   else
     echo "note: data/ absent, eval on the London set was not run"
   fi ;;
+teach_steps)
+  # The Teach view headless (OSMesa): the network step of RBN1, a 1280x800 PNG, and
+  # a figure that depends on the model (RBN1's network step differs from additive's).
+  expect 0 "$MIEN" teach --step 3 --model "$MIEN_ASSETS/models/rbn1.json" -o "$work/s3.png"; contains "Network"
+  size=$(od -An -tu1 -j16 -N8 "$work/s3.png" | awk '{print $3*256+$4 "x" $7*256+$8}')
+  [ "$size" = "1280x800" ] || fail "step 3 PNG is $size, expected 1280x800"
+  expect 0 "$MIEN" teach --step 3 --model "$MIEN_ASSETS/models/additive.json" -o "$work/s3a.png"
+  expect 1 "$IMGDIFF" "$work/s3.png" "$work/s3a.png" --max-diff 0
+  expect 0 "$MIEN" teach --step 6 --size 640x400 -o "$work/s6.png"
+  expect 2 "$MIEN" teach --step 7 -o "$work/x.png"; contains "--step"
+  expect 2 "$MIEN" teach --step 1 -o "$work/x.jpg"; contains ".png"
+  expect 1 "$MIEN" teach --step 1 --model "$work/none.json" -o "$work/x.png"; contains "none.json"
+  [ ! -e "$work/x.png" ] || fail "a failed teach left a PNG" ;;
 *)
   echo "unknown case $case_name"; exit 2 ;;
 esac

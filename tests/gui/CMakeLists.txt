@@ -6,6 +6,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME "gui: annotate_mix_save" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_annotate_mix.py)
   set_tests_properties("gui: annotate_mix_save" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK xvfb
     ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
+  # The Teach view: six steps by keyboard for each model kind, each drawn, no label clipped.
+  add_test(NAME "gui: teach_steps" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_teach_steps.py)
+  set_tests_properties("gui: teach_steps" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 400 RESOURCE_LOCK xvfb
+    ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
 endif()
 
 add_test(NAME "gui: auto_place" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_auto_place.sh)

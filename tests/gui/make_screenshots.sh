@@ -40,5 +40,5 @@ shot mix "$WORK/demo/astronaut.png" --view mix --exec "wait 3; mix.preset.happy;
 shot mix-mesh "$WORK/demo/astronaut.png" --view mix --exec "wait 3; mix.preset.surprised; view.mesh; wait 3;
   app.screenshot $OUT/mix-mesh.png; wait 2; file.quit-discard"
 
-shot teach "$WORK/demo/astronaut.png" --view teach --exec "wait 3; mix.preset.happy+surprised; wait 3;
+shot teach "$WORK/demo/astronaut.png" --view teach --exec "wait 3; model.load $MIEN_ASSETS/models/rbn1.json; mix.set happy=0.8; teach.step 3; wait 3;
   app.screenshot $OUT/teach.png; wait 2; file.quit-discard"

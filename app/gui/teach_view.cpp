@@ -1,0 +1,168 @@
+// The Teach page: header, one paragraph, the step's figure; the shared helpers the
+// steps draw with (the face rig, photo panels through the GL warp, bundled models).
+#include "gui/teach_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+#include "gl/overlay_renderer.h"
+#include "gl/warp_renderer.h"
+#include "gui/layout_report.h"
+#include "gui/teach_charts.h"
+#include "gui/teach_fonts.h"
+#include "mien/paths.h"
+
+namespace mien::gui {
+
+const char* teach_step_title(int step) {
+  static const char* titles[] = {"Points", "Frame", "Network", "RBN1 vs RBN2 vs additive", "Displacements", "Warp"};
+  return step >= 1 && step <= kTeachSteps ? titles[step - 1] : "?";
+}
+
+TeachView::TeachView() = default;
+TeachView::~TeachView() = default;
+
+const FaceRig& TeachView::rig(const TeachInputs& in) {
+  if (rig_neutral_ != *in.neutral || rig_w_ != in.photo->width || rig_h_ != in.photo->height || rig_.mesh.vertices.empty()) {
+    rig_ = build_face_rig(*in.neutral, in.photo->width, in.photo->height);
+    rig_neutral_ = *in.neutral;
+    rig_w_ = in.photo->width;
+    rig_h_ = in.photo->height;
+  }
+  return rig_;
+}
+
+ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec2 min, ImVec2 size,
+                             const std::vector<Vec2>* moved, const gl::OverlayScene* scene,
+                             const gl::OverlayOptions* options, bool focus_face) {
+  if (!warp_) warp_ = std::make_unique<gl::WarpRenderer>();
+  if (!overlay_) overlay_ = std::make_unique<gl::OverlayRenderer>();
+  if (uploaded_revision_ != in.photo_revision || uploaded_photo_ != in.photo) {
+    warp_->set_source(*in.photo);
+    uploaded_revision_ = in.photo_revision;
+    uploaded_photo_ = in.photo;
+    for (auto& [name, panel] : panels_) panel.view.fit_pending = true;  // a new photo: fit it
+  }
+  const FaceRig& r = rig(in);
+  warp_->set_mesh(r.mesh.vertices, r.mesh.triangles);
+  warp_->set_destination(moved ? *moved : r.mesh.vertices);
+  warp_->render();
+  ImagePanel& panel = panels_[id];
+  ImGui::SetCursorScreenPos(min);
+  panel.place(("##teach." + id).c_str(), size, in.photo->width, in.photo->height);
+  if (focus_face) {
+    Vec2 lo = (*in.neutral)[0], hi = lo;
+    for (const Vec2& p : *in.neutral) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const Vec2 c = (lo + hi) * 0.5;
+    const double half = std::max(hi.x - lo.x, hi.y - lo.y) * 0.5 * 1.45;
+    ImageView& v = panel.view;
+    v.scale = static_cast<float>(std::min(v.viewport_size.x, v.viewport_size.y) / (2 * half));
+    v.offset = ImVec2(static_cast<float>(v.viewport_size.x / 2 - c.x * v.scale),
+                      static_cast<float>(v.viewport_size.y / 2 - c.y * v.scale));
+    v.fit_pending = false;
+  }
+  panel.compose([&](const gl::ViewTransform& t) {
+    warp_->draw_result(t, panel.view.scale < 1.0f);
+    if (scene && options) overlay_->draw(*scene, *options, t);
+  });
+  return panel;
+}
+
+const ExpressionModel* TeachView::bundled(const std::string& kind) {
+  auto it = bundled_.find(kind);
+  if (it != bundled_.end()) return it->second.get();
+  if (bundled_errors_.count(kind)) return nullptr;
+  try {
+    auto model = load_model(asset_path("models/" + kind + ".json"));
+    return (bundled_[kind] = std::move(model)).get();
+  } catch (const std::exception& e) {
+    bundled_errors_[kind] = e.what();
+    return nullptr;
+  }
+}
+
+void TeachView::draw_page(const TeachInputs& in, ImVec2 size, LayoutReport* layout) {
+  teach::label_log().clear();
+  settings.step = std::clamp(settings.step, 1, kTeachSteps);
+  ImFont* font = teach_font(settings.presenter);
+  if (font) ImGui::PushFont(font);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+
+  // Header: where we are in the walk-through, and what is loaded.
+  const float pad = 10.0f;
+  const float line_h = ImGui::GetTextLineHeightWithSpacing();
+  float y = origin.y + pad;
+  {
+    const std::string title = teach::format("Step %d of %d   %s", settings.step, kTeachSteps, teach_step_title(settings.step));
+    ImGui::SetWindowFontScale(1.35f);
+    const ImVec2 ts = ImGui::CalcTextSize(title.c_str());
+    teach::label(draw, ImVec2(origin.x + pad, y), ImVec2(ts.x + 2, ts.y), title, IM_COL32(255, 255, 255, 255));
+    ImGui::SetWindowFontScale(1.0f);
+    std::string right = in.model ? teach::format("model: %s (%s)   sliders: %s", in.model_label.c_str(),
+                                                 in.model->kind().c_str(), format_emotion(in.emotion).c_str())
+                                 : std::string("no model loaded");
+    const ImVec2 rs = ImGui::CalcTextSize(right.c_str());
+    teach::label(draw, ImVec2(origin.x + size.x - pad - rs.x - 2, y + (ts.y - rs.y) / 2), ImVec2(rs.x + 2, rs.y), right,
+                 IM_COL32(170, 200, 255, 255));
+    // Six dots: the steps, the current one lit.
+    for (int k = 1; k <= kTeachSteps; ++k) {
+      const ImVec2 c(origin.x + pad + ts.x + 24 + static_cast<float>(k - 1) * 16.0f, y + ts.y / 2);
+      draw->AddCircleFilled(c, k == settings.step ? 5.5f : 4.0f,
+                            k == settings.step ? IM_COL32(255, 210, 80, 255) : IM_COL32(120, 120, 130, 255));
+    }
+    y += ts.y + 6;
+  }
+  // The paragraph: wrapped to the page width.
+  const std::string text = paragraph(settings.step, in);
+  ImGui::SetCursorScreenPos(ImVec2(origin.x + pad, y));
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x - 2 * pad);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  y = ImGui::GetItemRectMax().y + line_h * 0.4f;
+  draw->AddLine(ImVec2(origin.x + pad, y), ImVec2(origin.x + size.x - pad, y), IM_COL32(255, 255, 255, 40));
+  y += 6;
+
+  const ImVec2 fig_min(origin.x + pad, y);
+  const ImVec2 fig_size(size.x - 2 * pad, origin.y + size.y - y - pad);
+  if (layout) {
+    layout->rect("teach.page", origin, size);
+    layout->rect("teach.figure", fig_min, fig_size);
+  }
+  error_.clear();
+  if (!in.photo || in.photo->empty() || !in.neutral || in.neutral->size() != in.schema->size()) {
+    teach::tag(draw, fig_min, "Open a photo and place all 30 points (Annotate) to see this step.", IM_COL32(255, 200, 120, 255));
+  } else if (!in.model && settings.step != 1 && settings.step != 2) {
+    teach::tag(draw, fig_min, "Load or train a model to see this step.", IM_COL32(255, 200, 120, 255));
+  } else {
+    try {
+      switch (settings.step) {
+        case 1: draw_points(in, fig_min, fig_size); break;
+        case 2: draw_frame(in, fig_min, fig_size); break;
+        case 3: draw_network(in, fig_min, fig_size); break;
+        case 4: draw_compare(in, fig_min, fig_size); break;
+        case 5: draw_displacements(in, fig_min, fig_size); break;
+        case 6: draw_warp(in, fig_min, fig_size); break;
+      }
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      teach::tag(draw, fig_min, std::string("Cannot draw this step: ") + e.what(), IM_COL32(255, 140, 120, 255));
+    }
+  }
+  draw->PopClipRect();
+  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + size.y));
+  ImGui::Dummy(ImVec2(size.x, 0));
+  if (font) ImGui::PopFont();
+  if (layout) {
+    for (const teach::LabelRecord& l : teach::label_log()) layout->label(l.text, l.text_size, l.box_min, l.box_size);
+    layout->value("teach.step", settings.step);
+    layout->value("teach.triangle", shown_triangle_);
+    layout->value("teach.picked", settings.picked_triangle >= 0 ? 1 : 0);
+    layout->value("teach.labels", static_cast<double>(teach::label_log().size()));
+  }
+}
+
+}  // namespace mien::gui
