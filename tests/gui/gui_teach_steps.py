@@ -118,7 +118,8 @@ def walk(mien, assets, work, model, presenter):
         layout = wait_for(tag + ": the teach view at step 1 with the model",
                           lambda l: l["texts"]["view"] == "teach" and l["values"]["teach.step"] == 1
                           and l["values"]["mix.surprised"] == 0.5 and l["values"]["teach.presenter"] == (1 if presenter else 0)
-                          and ("model " + model) in l["texts"]["status"], layout_path)
+                          and any(t["text"].startswith("model: %s.json (%s)" % (model, model)) for t in l["labels"]),
+                          layout_path)
         wid = run("xdotool", "search", "--sync", "--name", "mien").split()[0]
         geometry = run("xdotool", "getwindowgeometry", "--shell", wid)
         g = dict(line.split("=", 1) for line in geometry.split())
