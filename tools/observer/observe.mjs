@@ -10,11 +10,11 @@ import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
 import { ResultCache, sha256 } from './lib/cache.mjs';
-import { REFERENCE_CASES, findTop, parseStrengths, synthCases } from './lib/cases.mjs';
+import { EMOTIONS, REFERENCE_CASES, findTop, parseStrengths, synthCases } from './lib/cases.mjs';
 import { decodeImage } from './lib/images.mjs';
 import { readLondonSet, writeAnnotation } from './lib/london.mjs';
 import { RECOGNISERS, initTf, loadRecognisers, modulesInstalled, toTensor } from './lib/recognisers.mjs';
-import { markdownTables, meanAtStrength, summarize, textTable, topLabel } from './lib/report.mjs';
+import { goalTable, markdownTables, meanAtStrength, summarize, textTable, topLabel } from './lib/report.mjs';
 import { MAX_JOBS, pool, runSynth } from './lib/synth.mjs';
 
 const toolDir = path.dirname(fileURLToPath(import.meta.url));
@@ -195,13 +195,25 @@ async function main(argv) {
     writeAnnotation(fcp, s.points, path.resolve(s.neutral));
     cases.forEach((c, i) => jobs.push({ s, c, fcp, output: path.join(work, `${s.id}_${String(i).padStart(2, '0')}_${c.key.replace(/[^A-Za-z0-9.=+-]/g, '_')}.png`) }));
   }
+  // Ctrl-C (or SIGTERM) once: no new synthesis starts, and the report covers the
+  // subjects whose every case was judged. Twice: stop at once.
+  let stopping = false;
+  const stop = (signal) => {
+    if (stopping) process.exit(130);
+    stopping = true;
+    console.error(`observe: ${signal}: finishing the syntheses in flight, then reporting on the complete subjects (again to quit)`);
+  };
+  process.on('SIGINT', () => stop('SIGINT'));
+  process.on('SIGTERM', () => stop('SIGTERM'));
   let failures = 0;
+  let ran = 0;
   const firstErrors = [];
   await pool(
     jobs,
     o.jobs,
     (j) => runSynth(o.mien, { face: j.s.neutral, fcp: j.fcp, emotion: j.c.emotion, output: j.output, model: o.model, warp: o.warp }),
     async (j, result) => {
+      ran++;
       if (!result.ok) {
         failures++;
         failed[j.c.key] = (failed[j.c.key] ?? 0) + 1;
@@ -216,22 +228,32 @@ async function main(argv) {
       await judgeImage(buffer, j.output, j.c.key, j.s.id);
       if (!o.keep) fs.rmSync(j.output);
     },
+    () => stopping,
   );
   if (!o.keep) fs.rmSync(work, { recursive: true, force: true });
   for (const e of firstErrors) console.error(`observe: ${e}`);
-  if (failures === jobs.length && jobs.length > 0) throw new Error(`mien synth failed on every case (${failures})`);
+  if (failures === ran && ran > 0) throw new Error(`mien synth failed on every case (${failures})`);
 
+  let reported = subjects;
+  if (stopping) {
+    const done = (id) => cases.every((c) => (failed[c.key] ?? 0) > 0 || recognisers.every((r) => answers[r.name][c.key]?.[id]));
+    reported = subjects.filter((s) => done(s.id));
+    const keep = new Set(reported.map((s) => s.id));
+    for (const r of recognisers) for (const rows of Object.values(answers[r.name])) for (const id of Object.keys(rows)) if (!keep.has(id)) delete rows[id];
+    console.log(`observe: stopped early: the tables cover the ${reported.length} of ${subjects.length} subjects whose every case was judged\n`);
+  }
   const seconds = (Date.now() - t0) / 1000;
   const named = recognisers.map((r) => ({ name: r.name, id: r.id, summary: summarize(allCases, answers[r.name], { failed, folded }) }));
   const strengthLine = (summary) =>
     strengths.map((s) => `${s}: ${Math.round((meanAtStrength(summary.slice(REFERENCE_CASES.length), cases, s) ?? 0) * 100)}%`).join(', ');
   for (const { name, id, summary } of named) {
-    console.log(textTable(`== ${name} (${id}), ${subjects.length} subjects ==`, summary));
+    console.log(textTable(`== ${name} (${id}), ${reported.length} subjects ==`, summary));
     console.log(`mean over the six emotions, as intended, by strength: ${strengthLine(summary)}\n`);
   }
-  if (o.markdown) console.log(markdownTables(named, allCases));
+  console.log(goalTable(named, allCases, strengths, EMOTIONS) + '\n');
+  if (o.markdown) console.log(goalTable(named, allCases, strengths, EMOTIONS, { markdown: true }) + '\n' + markdownTables(named, allCases));
   const cacheNote = recognisers.map((r) => `${r.name} ${caches[r.name].hits} cached / ${caches[r.name].misses} judged`).join(', ');
-  console.log(`observe: ${subjects.length} subjects, ${jobs.length} syntheses (${failures} failed), ${seconds.toFixed(0)} s; ${cacheNote}`);
+  console.log(`observe: ${reported.length} subjects, ${ran} syntheses (${failures} failed), ${seconds.toFixed(0)} s; ${cacheNote}`);
 
   if (o.json) {
     const doc = {
@@ -244,7 +266,8 @@ async function main(argv) {
       top,
       backend,
       detect: o.detect,
-      subjects: subjects.map((s) => s.id),
+      subjects: reported.map((s) => s.id),
+      stoppedEarly: stopping,
       seconds,
       recognisers: named.map(({ name, id, summary }) => ({ name, id, summary, answers: answers[name] })),
       largestMovePx: largestMove,

@@ -89,3 +89,24 @@ export function markdownTables(named, cases) {
   }
   return out;
 }
+
+/**
+ * The issue's figure at a glance: for each recogniser and strength, the share of faces
+ * recognised as intended per emotion and its mean over the six. `markdown` picks the form.
+ */
+export function goalTable(named, cases, strengths, emotions, { markdown = false } = {}) {
+  const header = ['recognised as intended', ...emotions, 'mean'];
+  const rows = [];
+  for (const s of strengths)
+    for (const { name, summary } of named) {
+      const byEmotion = emotions.map((e) => {
+        const i = cases.findIndex((c) => c.group === 'emotion' && c.emotionName === e && Math.abs(c.strength - s) < 1e-9);
+        return i < 0 ? null : summary[i].recognised;
+      });
+      const known = byEmotion.filter((v) => v !== null);
+      const mean = known.length ? known.reduce((a, b) => a + b, 0) / known.length : null;
+      rows.push([`${name} at ${s}`, ...byEmotion.map((v) => (v === null ? '-' : pct(v))), mean === null ? '-' : pct(mean)]);
+    }
+  if (!markdown) return pad([header, ...rows]);
+  return [`| ${header.join(' | ')} |`, `|${header.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n') + '\n';
+}

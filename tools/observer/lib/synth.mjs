@@ -23,12 +23,13 @@ export function runSynth(mien, { face, fcp, emotion, output, model, warp }) {
 
 /**
  * Runs `task(item)` for every item with at most `jobs` in flight, calling
- * `onDone(item, result)` as each finishes (in completion order).
+ * `onDone(item, result)` as each finishes (in completion order). Once `shouldStop()`
+ * is true no new item starts; those in flight finish.
  */
-export async function pool(items, jobs, task, onDone) {
+export async function pool(items, jobs, task, onDone, shouldStop = () => false) {
   let next = 0;
   const worker = async () => {
-    while (next < items.length) {
+    while (next < items.length && !shouldStop()) {
       const item = items[next++];
       await onDone(item, await task(item));
     }
