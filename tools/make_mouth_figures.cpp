@@ -1,5 +1,5 @@
 // Remakes docs/figures/mouth_interior_before_after.png (opened mouths on London neutral
-// faces and on the bundled astronaut, without and with the mouth-interior layer, issue 9)
+// faces and on the bundled astronaut, without and with the mouth-interior layer)
 // and docs/figures/mouth_interior_london.png (18 more London faces, with the layer).
 //
 //   make_mouth_figures <data dir (data/)> <output dir (docs/figures)> [subject ...]

@@ -222,8 +222,9 @@ void WarpRenderer::set_layer(const ImageLayer& layer) {
     m.layer_width = m.layer_height = 0;
     return;
   }
-  assert(layer.rgba.channels == 4 && "a layer is RGBA");
-  assert(layer.rgba.pixels.size() == layer.rgba.stride() * static_cast<std::size_t>(layer.rgba.height));
+  MIEN_ASSERT_EQ(layer.rgba.channels, 4, "set_layer: a layer is RGBA");
+  MIEN_ASSERT_EQ(layer.rgba.pixels.size(), layer.rgba.stride() * static_cast<std::size_t>(layer.rgba.height),
+                 "set_layer: pixel buffer size");
   GLint old_alignment = 4;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_alignment);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // RGBA rows are whole words

@@ -1,11 +1,11 @@
 #include "mien/mouth_interior.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <string>
 
 #include "mien/schema.h"
+#include "mien/assert.h"
 
 namespace mien {
 namespace {
@@ -54,7 +54,7 @@ Rgb mix(const Rgb& a, const Rgb& b, double t) {
 
 int point(const char* name) {
   const int i = Schema::fcp30().index_of(name);
-  assert(i >= 0 && "the FCP30 schema names its lip points");
+  MIEN_ASSERT(i >= 0, "the FCP30 schema names its lip points");
   return i;
 }
 
@@ -255,7 +255,7 @@ std::vector<Vec2> LipOpening::polygon() const {
 
 LipOpening inner_lip_opening(const FaceRig& /*rig*/, const Shape& points) {
   const LipPoints& lp = lip_points();
-  assert(points.size() == Schema::fcp30().size());
+  MIEN_ASSERT_EQ(points.size(), Schema::fcp30().size(), "mouth interior: an FCP30 face");
   const Vec2 left = points[lp.inner_l], right = points[lp.inner_r];
   const double length = glm::distance(left, right);
   const Vec2 along = length > 0 ? (right - left) / length : Vec2{1, 0};
@@ -344,8 +344,9 @@ MouthTones sample_mouth_tones(const Image& photo, const FaceRig& rig) {
 }
 
 ImageLayer draw_mouth_interior(const Image& photo, const FaceRig& rig, const Shape& synthesized) {
-  assert(photo.empty() || (photo.width == rig.width && photo.height == rig.height));
-  assert(photo.empty() || (photo.channels >= 1 && photo.channels <= 4));
+  MIEN_ASSERT(photo.empty() || (photo.width == rig.width && photo.height == rig.height),
+              "mouth interior: the photo has the rig's size");
+  MIEN_ASSERT(photo.empty() || (photo.channels >= 1 && photo.channels <= 4), "mouth interior: 1 to 4 channels");
   if (photo.empty() || synthesized.size() != Schema::fcp30().size() ||
       rig.neutral.size() != synthesized.size())
     return {};

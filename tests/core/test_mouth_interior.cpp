@@ -1,4 +1,4 @@
-// The mouth interior (mouth_interior.h, issue 9): what shows between lips that part
+// The mouth interior (mouth_interior.h): what shows between lips that part
 // further than in the neutral photo.
 //
 // "Keeps the lips' colour" (the issue's measure) is defined per face from the neutral

@@ -1,5 +1,5 @@
 #pragma once
-// The mouth interior (issue 9): what shows between lips that part further than in the
+// The mouth interior: what shows between lips that part further than in the
 // neutral photo. Without it the warp fills the new gap by stretching the few rows of
 // lip skin on the inner lip line into a pink band.
 //
