@@ -8,6 +8,7 @@
 #include "gl/headless_warp.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
+#include "mien/face_frame.h"
 #include "mien/paths.h"
 #include "mien/warp.h"
 
@@ -79,7 +80,14 @@ NeutralFace load_neutral_face(const ArgParser& parser, int channels) {
   face.image = load_image(face.files.image, channels);
   face.points = read_fcp30(face.files.points);
   check_points_fit(face.points, face.image, face.files.points);
+  // The same rules as `warp`: coincident points would collapse a triangle, and the
+  // face frame needs two distinct eye corners; both are the annotation's fault.
   check_distinct_points(face.points, face.files.points);
+  try {
+    (void)FaceFrame::of(face.points);
+  } catch (const DataError& e) {
+    throw FileError(face.files.points, e.what());
+  }
   return face;
 }
 

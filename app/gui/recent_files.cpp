@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/json_reader.h"
 #include "mien/paths.h"
 
 namespace mien::gui {
@@ -26,7 +27,7 @@ RecentFiles::RecentFiles(std::filesystem::path file) : file_(std::move(file)) {
   try {
     std::error_code ec;
     if (!std::filesystem::exists(file_, ec)) return;
-    auto j = nlohmann::json::parse(read_file(file_));
+    auto j = read_json_file(file_, kSmallJsonLimits);
     for (const auto& e : j.at("recent"))
       if (e.is_string()) entries_.push_back(e.get<std::string>());
   } catch (const std::exception&) {

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/json_reader.h"
 #include "mien/paths.h"
 #include "annotation_json.h"
 #include "text_parsing.h"
@@ -71,6 +73,8 @@ Vec2 parse_xy_line(const fs::path& path, std::size_t line_number, std::string_vi
     if (!detail::parse_double(tokens[static_cast<std::size_t>(k)], v[k]))
       fail_line(path, line_number, "expected 2 numbers, got " + quoted(detail::trim(line)));
     if (!std::isfinite(v[k])) fail_line(path, line_number, "non-finite coordinate " + quoted(tokens[static_cast<std::size_t>(k)]));
+    if (std::abs(v[k]) > kMaxCoordinate)
+      fail_line(path, line_number, "coordinate " + quoted(tokens[static_cast<std::size_t>(k)]) + " is beyond +-1e6 px");
   }
   return {v[0], v[1]};
 }
@@ -106,6 +110,9 @@ Shape read_pts(const fs::path& path, const std::string& text) {
     points.emplace_back(p.x + kPtsToMienOffset, p.y + kPtsToMienOffset);
   }
   if (i == lines.size()) throw FileError(path.string(), "no '}' closing the point list (truncated file?)");
+  for (std::size_t k = i + 1; k < lines.size(); ++k)
+    if (!detail::trim(lines[k]).empty())
+      fail_line(path, k + 1, "text after the '}' that closes the point list: " + quoted(detail::trim(lines[k])));
   if (points.size() != static_cast<std::size_t>(declared))
     throw FileError(path.string(), "header says n_points: " + std::to_string(declared) + " but the file lists " +
                                        std::to_string(points.size()) + " points");
@@ -207,12 +214,7 @@ struct JsonPoints {
 };
 
 JsonPoints read_json_points(const fs::path& path, const std::string& text) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    throw FileError(path.string(), std::string("invalid JSON: ") + e.what());
-  }
+  const json doc = parse_json(text, path.string(), kSmallJsonLimits);
   detail::AnnotationJson a = detail::annotation_from_json(doc, path.string(), "", true);
   return {std::move(a.annotation.points), std::move(a.schema), std::move(a.annotation.image)};
 }
@@ -306,41 +308,25 @@ namespace mien::detail {
 
 AnnotationJson annotation_from_json(const json& doc, const std::string& file, const std::string& where,
                                     bool require_header) {
-  const std::string prefix = where.empty() ? std::string() : where + ": ";
-  auto fail = [&](const std::string& problem) -> void { throw FileError(file, prefix + problem); };
-  if (!doc.is_object()) fail("expected a JSON object (an annotation)");
-  if (require_header || doc.contains("format")) {
-    if (!doc.contains("format") || !doc["format"].is_string() || doc["format"].get<std::string>() != "mien-annotation")
-      fail("\"format\" is not \"mien-annotation\"");
-  }
-  if (require_header || doc.contains("version")) {
-    if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
-      fail("unsupported or missing \"version\" (this build reads version 1)");
-  }
+  JsonValue a(doc, file, where);
+  a.expect_object();
+  if (require_header || a.has("format")) a["format"].expect_string("mien-annotation");
+  if (require_header || a.has("version")) a["version"].integer(1, 1);
   AnnotationJson out;
-  if (doc.contains("schema")) {
-    if (!doc["schema"].is_string()) fail("\"schema\" must be a string");
-    out.schema = doc["schema"].get<std::string>();
-  }
-  if (doc.contains("image") && !doc["image"].is_null()) {
-    if (!doc["image"].is_string()) fail("\"image\" must be a string");
-    out.annotation.image = doc["image"].get<std::string>();
-  }
-  if (!doc.contains("points") || !doc["points"].is_array()) fail("\"points\" must be a list");
-  const json& pts = doc["points"];
+  if (const auto schema = a.optional("schema")) out.schema = schema->string();
+  if (const auto image = a.optional("image")) out.annotation.image = image->string();
+  JsonValue pts = a["points"];
+  pts.expect_array();
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const json& p = pts[i];
-    // JSON has no NaN: writers turn it into null, which lands here.
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-      fail("points[" + std::to_string(i) + "]: expected [x, y] with two numbers, got " + p.dump());
-    const Vec2 v{p[0].get<double>(), p[1].get<double>()};
-    if (!std::isfinite(v.x) || !std::isfinite(v.y)) fail("points[" + std::to_string(i) + "]: non-finite coordinate");
-    out.annotation.points.push_back(v);
+    // JSON has no NaN: writers turn it into null, which is refused here.
+    const std::vector<double> xy = pts.at(i).numbers(2, -kMaxCoordinate, kMaxCoordinate);
+    out.annotation.points.emplace_back(xy[0], xy[1]);
   }
-  if (doc.contains("placed")) {
-    if (!doc["placed"].is_number_unsigned() || doc["placed"].get<std::size_t>() != out.annotation.points.size())
-      fail("\"placed\" is " + doc["placed"].dump() + " but \"points\" holds " +
-           std::to_string(out.annotation.points.size()) + " points");
+  if (const auto placed = a.optional("placed")) {
+    const auto n = static_cast<std::int64_t>(out.annotation.points.size());
+    if (placed->integer(0, std::numeric_limits<std::int64_t>::max()) != n)
+      placed->fail("is " + std::to_string(placed->integer(0, std::numeric_limits<std::int64_t>::max())) +
+                   " but \"points\" holds " + std::to_string(n) + " points");
   }
   return out;
 }

@@ -1,5 +1,8 @@
 #include "mien/image.h"
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -61,6 +64,48 @@ bool png_header_size(const std::string& bytes, std::uint32_t& w, std::uint32_t& 
   return true;
 }
 
+// stb_image checks no PNG checksum, so a file whose pixel data was damaged (a bad
+// sector, a cut download patched up) decodes to a plausible but wrong picture. Every
+// chunk's CRC-32 (over its type and data, as the PNG specification defines it) is
+// checked here, before decoding; a chunk that runs past the end is a truncated file.
+std::uint32_t crc32_update(std::uint32_t crc, const unsigned char* data, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  for (std::size_t i = 0; i < n; ++i) crc = table[(crc ^ data[i]) & 0xffu] ^ (crc >> 8);
+  return crc;
+}
+
+/// Empty when every chunk up to IEND is whole and its CRC matches; else the problem.
+std::string png_chunk_problem(const std::string& bytes) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::size_t at = 8;  // after the signature
+  for (int index = 0;; ++index) {
+    if (at + 8 > bytes.size()) return "truncated PNG (no IEND chunk)";
+    const std::uint64_t length = read_be32(bytes, at);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (length > 0x7fffffffu || at + 12 + length > bytes.size())
+      return "truncated PNG (chunk " + std::to_string(index) + " runs past the end of the file)";
+    const std::uint32_t stored = read_be32(bytes, at + 8 + static_cast<std::size_t>(length));
+    const std::uint32_t crc =
+        crc32_update(0xffffffffu, data + at + 4, static_cast<std::size_t>(length) + 4) ^ 0xffffffffu;
+    if (crc != stored)
+      return "corrupt PNG: chunk " + std::to_string(index) + " (" +
+             (std::all_of(type.begin(), type.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); })
+                  ? type
+                  : std::string("?")) +
+             ") fails its CRC check (damaged data)";
+    at += 12 + static_cast<std::size_t>(length);
+    if (type == "IEND") return {};
+  }
+}
+
 std::string size_problem(std::uint64_t w, std::uint64_t h) {
   return "image header claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels; the limit is " +
          std::to_string(kMaxImageSide) + " per side";
@@ -106,6 +151,8 @@ Image load_image(const std::filesystem::path& path, int channels) {
   if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
     throw FileError(where, size_problem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h)));
   if (jpeg && !jpeg_is_complete(bytes)) throw FileError(where, "truncated JPEG (no end-of-image marker)");
+  if (png)
+    if (const std::string problem = png_chunk_problem(bytes); !problem.empty()) throw FileError(where, problem);
 
   int got_w = 0, got_h = 0, got_channels = 0;
   stbi_uc* decoded = stbi_load_from_memory(data, size, &got_w, &got_h, &got_channels, channels);

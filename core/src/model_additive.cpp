@@ -11,6 +11,7 @@
 
 #include "mien/emotion.h"
 #include "mien/error.h"
+#include "mien/json_reader.h"
 
 namespace mien {
 
@@ -302,56 +303,67 @@ nlohmann::json AdditiveModel::to_json() const {
           {"training", training_}};
 }
 
-std::unique_ptr<AdditiveModel> AdditiveModel::from_json(const nlohmann::json& j) {
-  try {
-    if (j.at("kind").get<std::string>() != kKind) throw DataError("not an additive model");
-    auto m = std::make_unique<AdditiveModel>();
-    m->output_size_ = j.at("output_size").get<std::size_t>();
-    const auto& curves = j.at("curves");
-    if (!curves.is_array() || curves.size() != kEmotionCount)
-      throw DataError("additive model: \"curves\" must list the " + std::to_string(kEmotionCount) + " emotions");
-    for (std::size_t e = 0; e < kEmotionCount; ++e) {
-      if (curves[e].at("emotion").get<std::string>() != kEmotionNames[e])
-        throw DataError("additive model: curve " + std::to_string(e) + " must be " + std::string(kEmotionNames[e]));
-      DegreeCurve& cv = m->curves_[e];
-      const auto& knots = curves[e].at("knots");
-      if (knots.empty()) continue;
-      cv.degrees.push_back(0.0);
-      cv.values.emplace_back(m->output_size_, 0.0);
-      cv.sources.emplace_back();
-      for (const auto& k : knots) {
-        const double t = k.at("degree").get<double>();
-        auto v = k.at("displacement").get<std::vector<double>>();
-        if (!(t > cv.degrees.back()) || v.size() != m->output_size_)
-          throw DataError("additive model: " + std::string(kEmotionNames[e]) +
-                          " knots must ascend from 0 and have output_size values");
-        cv.degrees.push_back(t);
-        cv.values.push_back(std::move(v));
-        cv.sources.push_back(k.value("source", std::string()));
-      }
+std::unique_ptr<AdditiveModel> AdditiveModel::from_json(const nlohmann::json& j, const std::string& file) {
+  // Bounds on what a file may hold: knots are slider values (0, 2]; displacements are
+  // base units, which training refuses past 2 (1e3 is "no face", not a tight bound);
+  // the correction's weights solve a system whose condition training keeps below 1e13.
+  constexpr double kMaxDisplacement = 1e3;
+  constexpr double kMaxWeight = 1e9;
+  constexpr double kMaxSigma = 1e3;
+  constexpr std::size_t kMaxCorrections = 1000000;
+  const double max_slider = std::max(-kEmotionRange.min, kEmotionRange.max);
+  JsonValue top(j, file);
+  top.expect_object();
+  top["kind"].expect_string(kKind);
+  auto m = std::make_unique<AdditiveModel>();
+  m->output_size_ = static_cast<std::size_t>(top["output_size"].integer(2, 2 * 1000));
+  JsonValue curves = top["curves"];
+  curves.expect_array(kEmotionCount);
+  for (std::size_t e = 0; e < kEmotionCount; ++e) {
+    const JsonValue curve = curves.at(e);
+    curve["emotion"].expect_string(kEmotionNames[e]);
+    DegreeCurve& cv = m->curves_[e];
+    JsonValue knots = curve["knots"];
+    knots.expect_array();
+    if (knots.size() == 0) continue;
+    cv.degrees.push_back(0.0);
+    cv.values.emplace_back(m->output_size_, 0.0);
+    cv.sources.emplace_back();
+    for (std::size_t k = 0; k < knots.size(); ++k) {
+      const JsonValue knot = knots.at(k);
+      const double t = knot["degree"].number(0.0, kEmotionRange.max);
+      if (!(t > cv.degrees.back())) knot["degree"].fail("knots must ascend from 0");
+      cv.degrees.push_back(t);
+      cv.values.push_back(knot["displacement"].numbers(m->output_size_, -kMaxDisplacement, kMaxDisplacement));
+      const auto source = knot.optional("source");
+      cv.sources.push_back(source ? source->string() : std::string());
     }
-    m->finish_curves();
-    const auto& corr = j.at("correction");
-    m->sigma_ = corr.at("sigma").get<double>();
-    const auto& mix = corr.at("centres");
-    const auto k = static_cast<Eigen::Index>(mix.size());
-    m->mix_centres_.resize(k, static_cast<Eigen::Index>(kEmotionCount));
-    m->mix_weights_.resize(k, static_cast<Eigen::Index>(m->output_size_));
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const auto c = mix[static_cast<std::size_t>(i)].at("centre").get<std::vector<double>>();
-      const auto w = mix[static_cast<std::size_t>(i)].at("weight").get<std::vector<double>>();
-      if (c.size() != kEmotionCount || w.size() != m->output_size_)
-        throw DataError("additive model: correction " + std::to_string(i) + " has the wrong size");
-      for (std::size_t a = 0; a < kEmotionCount; ++a) m->mix_centres_(i, static_cast<Eigen::Index>(a)) = c[a];
-      for (std::size_t o = 0; o < m->output_size_; ++o) m->mix_weights_(i, static_cast<Eigen::Index>(o)) = w[o];
-      m->mix_sources_.push_back(mix[static_cast<std::size_t>(i)].value("source", std::string()));
-    }
-    if (k > 0 && !(m->sigma_ > 0.0)) throw DataError("additive model: correction sigma must be > 0");
-    m->training_ = j.value("training", nlohmann::json::object());
-    return m;
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(std::string("additive model: ") + e.what());
   }
+  m->finish_curves();
+  const JsonValue corr = top["correction"];
+  JsonValue mix = corr["centres"];
+  mix.expect_array();
+  if (mix.size() > kMaxCorrections) mix.fail("has more than " + std::to_string(kMaxCorrections) + " entries");
+  const auto k = static_cast<Eigen::Index>(mix.size());
+  m->sigma_ = k > 0 ? corr["sigma"].number(1e-6, kMaxSigma) : corr["sigma"].number(0.0, kMaxSigma);
+  m->mix_centres_.resize(k, static_cast<Eigen::Index>(kEmotionCount));
+  m->mix_weights_.resize(k, static_cast<Eigen::Index>(m->output_size_));
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const JsonValue entry = mix.at(static_cast<std::size_t>(i));
+    const auto c = entry["centre"].numbers(kEmotionCount, -max_slider, max_slider);
+    const auto w = entry["weight"].numbers(m->output_size_, -kMaxWeight, kMaxWeight);
+    for (std::size_t a = 0; a < kEmotionCount; ++a) m->mix_centres_(i, static_cast<Eigen::Index>(a)) = c[a];
+    for (std::size_t o = 0; o < m->output_size_; ++o) m->mix_weights_(i, static_cast<Eigen::Index>(o)) = w[o];
+    const auto source = entry.optional("source");
+    m->mix_sources_.push_back(source ? source->string() : std::string());
+  }
+  if (const auto training = top.optional("training")) {
+    if (!training->is_object()) training->fail("expected an object, got " + training->type_name());
+    m->training_ = training->raw();
+  } else {
+    m->training_ = nlohmann::json::object();
+  }
+  return m;
 }
 
 }  // namespace mien

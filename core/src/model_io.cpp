@@ -1,13 +1,16 @@
 // Model files: JSON with a format version and the emotion order written out. See model.h.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "mien/emotion.h"
 #include "mien/error.h"
+#include "mien/json_reader.h"
 #include "mien/model.h"
 #include "mien/model_additive.h"
 #include "mien/model_rbf.h"
@@ -17,6 +20,10 @@ namespace mien {
 namespace {
 
 constexpr int kModelVersion = 1;
+// No facial expression moves a landmark by more than about one eye distance (training
+// refuses samples over 2 base); a model past this at the ends of the sliders' range is
+// corrupt or was edited by hand.
+constexpr double kMaxModelOutput = 20.0;
 
 /// JSON laid out for people and for diffs: objects indented, a list of numbers or
 /// strings on one line, a list of lists one row per line (a weight row = one line).
@@ -52,47 +59,68 @@ void write_readable(std::ostringstream& out, const nlohmann::json& j, int indent
   }
 }
 
-}  // namespace
-
-std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j) {
-  try {
-    if (!j.is_object()) throw DataError("expected a JSON object");
-    if (!j.contains("format") || j["format"] != "mien-model")
-      throw DataError("\"format\" is not \"mien-model\" (not a mien model file)");
-    if (!j.contains("version") || !j["version"].is_number_integer())
-      throw DataError("missing integer \"version\"");
-    if (j["version"].get<int>() != kModelVersion)
-      throw DataError("model file version " + j["version"].dump() + " is not supported (this mien reads version " +
-                      std::to_string(kModelVersion) + ")");
-    const nlohmann::json expected_emotions(std::vector<std::string>(kEmotionNames.begin(), kEmotionNames.end()));
-    if (!j.contains("emotions") || j["emotions"] != expected_emotions)
-      throw DataError("\"emotions\" must be " + expected_emotions.dump() + " (mien's emotion order is binding), got " +
-                      (j.contains("emotions") ? j["emotions"].dump() : std::string("nothing")));
-    if (j.contains("schema") && j["schema"] != Schema::fcp30().name())
-      throw DataError("\"schema\" is " + j["schema"].dump() + ", expected \"" + Schema::fcp30().name() + "\"");
-    if (!j.contains("kind") || !j["kind"].is_string()) throw DataError("missing \"kind\"");
-    const std::string kind = j["kind"].get<std::string>();
-    if (kind == model_kind::rbn1 || kind == model_kind::rbn2) return RbfModel::from_json(j);
-    if (kind == AdditiveModel::kKind) return AdditiveModel::from_json(j);
-    throw DataError("unknown model kind \"" + kind + "\"");
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(std::string("malformed model: ") + e.what());
+/// Every field was in range, but the combination may still not be a face: the model is
+/// evaluated where it was trained (each slider alone at 0.5 and 1, and all six at 1)
+/// and refused when a point would move further than no face can (kMaxModelOutput
+/// base), or not to a finite place. Not past 1: there the networks extrapolate, and
+/// the bundled rbn1 (sigma 0.5) already moves a point by 49 base at happy=-1 and 403
+/// base at happy=2, so a check there would refuse a model the project ships.
+void check_model_outputs(const ExpressionModel& model, const std::string& file) {
+  std::vector<EmotionVector> probes;
+  EmotionVector all{};
+  all.fill(1.0);
+  probes.push_back(all);
+  for (std::size_t e = 0; e < kEmotionCount; ++e)
+    for (double v : {0.5, 1.0}) {
+      EmotionVector x{};
+      x[e] = v;
+      probes.push_back(x);
+    }
+  std::vector<double> out(model.output_size());
+  for (const EmotionVector& x : probes) {
+    model.displacement(x, out.data());
+    for (std::size_t c = 0; c < out.size(); ++c)
+      if (!std::isfinite(out[c]) || std::abs(out[c]) > kMaxModelOutput) {
+        std::ostringstream s;
+        s << "the model moves point " << c / 2 << (c % 2 ? " (y)" : " (x)") << " by " << out[c] << " base at "
+          << format_emotion(x) << "; more than " << kMaxModelOutput
+          << " base (eye distances) is not a face (corrupt weights?)";
+        throw FileError(file, s.str());
+      }
   }
 }
 
+}  // namespace
+
+std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j, const std::string& file) {
+  JsonValue top(j, file);
+  top.expect_object();
+  if (!top.has("format") || !top["format"].is_string() || top["format"].string() != "mien-model")
+    top.fail("\"format\" is not \"mien-model\" (not a mien model file)");
+  if (const std::int64_t v = top["version"].integer(std::numeric_limits<std::int64_t>::min(),
+                                                    std::numeric_limits<std::int64_t>::max());
+      v != kModelVersion)
+    top["version"].fail("model file version " + std::to_string(v) + " is not supported (this mien reads version " +
+                        std::to_string(kModelVersion) + ")");
+  {
+    JsonValue emotions = top["emotions"];
+    emotions.expect_array(kEmotionCount);
+    for (std::size_t i = 0; i < kEmotionCount; ++i)
+      if (!emotions.at(i).is_string() || emotions.at(i).string() != kEmotionNames[i])
+        emotions.at(i).fail("expected \"" + std::string(kEmotionNames[i]) + "\" (mien's emotion order is binding)");
+  }
+  if (const auto schema = top.optional("schema")) schema->expect_string(Schema::fcp30().name());
+  const std::string kind = top["kind"].string();
+  std::unique_ptr<ExpressionModel> model;
+  if (kind == model_kind::rbn1 || kind == model_kind::rbn2) model = RbfModel::from_json(j, file);
+  else if (kind == AdditiveModel::kKind) model = AdditiveModel::from_json(j, file);
+  else top["kind"].fail("unknown model kind " + quote_for_message(kind) + " (expected rbn1, rbn2 or additive)");
+  check_model_outputs(*model, file);
+  return model;
+}
+
 std::unique_ptr<ExpressionModel> load_model(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path.string(), std::string("not valid JSON (truncated or corrupt?): ") + e.what());
-  }
-  try {
-    return model_from_json(j);
-  } catch (const DataError& e) {
-    throw FileError(path.string(), e.what());
-  }
+  return model_from_json(read_json_file(path, kLargeJsonLimits), path.string());
 }
 
 void save_model(const std::filesystem::path& path, const ExpressionModel& model) {

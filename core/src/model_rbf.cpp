@@ -7,8 +7,10 @@
 #include <map>
 #include <sstream>
 
+#include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/assert.h"
+#include "mien/json_reader.h"
 
 namespace mien {
 namespace {
@@ -17,6 +19,16 @@ namespace {
 constexpr double kMinStandardValue = 1e-12;
 // A displacement smaller than this (base units) at the all-zero emotion is the neutral.
 constexpr double kNeutralTolerance = 1e-12;
+// What a model file may hold. Weights: the bundled rbn1 (sigma 0.5, an ill-conditioned
+// system) reaches 6e7; 1e9 leaves room for that and refuses garbage such as 1e10 or
+// 1e308, which would move a face by light years. Standard values: a spread of
+// displacements that training refuses past 2 base. Sigma: widths between 1e-6 and 1e3
+// slider units (the sliders span 3).
+constexpr double kMaxModelWeight = 1e9;
+constexpr double kMaxStandardValue = 10.0;
+constexpr double kMinModelSigma = 1e-6;
+constexpr double kMaxModelSigma = 1e3;
+constexpr std::size_t kMaxModelCentres = 1000000;
 
 bool is_zero(const EmotionVector& e) {
   return std::all_of(e.begin(), e.end(), [](double v) { return v == 0.0; });
@@ -74,27 +86,17 @@ std::vector<SampleGroup> group_by_emotion(const std::vector<const TrainingSample
   return groups;
 }
 
-template <typename Json>
-const Json& field(const Json& j, const char* name) {
-  if (!j.contains(name)) throw DataError(std::string("missing \"") + name + "\"");
-  return j[name];
-}
-
-Eigen::MatrixXd matrix_field(const nlohmann::json& j, const char* name, Eigen::Index cols) {
-  const nlohmann::json& rows = field(j, name);
-  if (!rows.is_array() || rows.empty()) throw DataError(std::string("\"") + name + "\" must be a non-empty list of rows");
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), cols);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string where = std::string("\"") + name + "\"[" + std::to_string(i) + "]";
-    if (!rows[i].is_array() || rows[i].size() != static_cast<std::size_t>(cols))
-      throw DataError(where + " must be a list of " + std::to_string(cols) + " numbers" +
-                      (rows[i].is_array() ? " (got " + std::to_string(rows[i].size()) + ")" : ""));
-    for (std::size_t k = 0; k < rows[i].size(); ++k) {
-      const nlohmann::json& v = rows[i][k];
-      if (!v.is_number() || !std::isfinite(v.get<double>()))
-        throw DataError(where + "[" + std::to_string(k) + "] is not a finite number");
-      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = v.get<double>();
-    }
+/// A matrix stored as a list of rows of `cols` numbers, each within [-bound, bound].
+Eigen::MatrixXd matrix_field(const JsonValue& rows, Eigen::Index cols, double bound) {
+  JsonValue list = rows;
+  list.expect_array();
+  if (list.size() == 0) rows.fail("must be a non-empty list of rows");
+  if (list.size() > kMaxModelCentres)
+    rows.fail("has " + std::to_string(list.size()) + " rows; a model holds at most " + std::to_string(kMaxModelCentres));
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(list.size()), cols);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::vector<double> r = list.at(i).numbers(static_cast<std::size_t>(cols), -bound, bound);
+    for (Eigen::Index k = 0; k < cols; ++k) m(static_cast<Eigen::Index>(i), k) = r[static_cast<std::size_t>(k)];
   }
   return m;
 }
@@ -289,42 +291,39 @@ nlohmann::json RbfModel::to_json() const {
   return j;
 }
 
-std::unique_ptr<RbfModel> RbfModel::from_json(const nlohmann::json& j) {
+std::unique_ptr<RbfModel> RbfModel::from_json(const nlohmann::json& j, const std::string& file) {
+  JsonValue top(j, file);
+  top.expect_object();
   auto model = std::make_unique<RbfModel>();
-  model->kind_ = field(j, "kind").get<std::string>();
+  model->kind_ = top["kind"].string();
   if (model->kind_ != model_kind::rbn1 && model->kind_ != model_kind::rbn2)
-    throw DataError("\"kind\" is \"" + model->kind_ + "\", expected \"rbn1\" or \"rbn2\"");
-  const nlohmann::json& sigma_json = field(j, "sigma");
-  if (!sigma_json.is_number() || !std::isfinite(sigma_json.get<double>()) || sigma_json.get<double>() <= 0.0)
-    throw DataError("\"sigma\" must be a finite number > 0");
-  const double sigma = sigma_json.get<double>();
+    top["kind"].fail("is " + quote_for_message(model->kind_) + ", expected \"rbn1\" or \"rbn2\"");
+  const double sigma = top["sigma"].number(kMinModelSigma, kMaxModelSigma);
 
   const Eigen::Index outputs = static_cast<Eigen::Index>(2 * Schema::fcp30().size());
-  Eigen::MatrixXd centres = matrix_field(j, "centres", static_cast<Eigen::Index>(kEmotionCount));
-  Eigen::MatrixXd weights = matrix_field(j, "weights", outputs);
+  // Centres are slider vectors: inside the sliders' range.
+  Eigen::MatrixXd centres = matrix_field(top["centres"], static_cast<Eigen::Index>(kEmotionCount),
+                                         std::max(-kEmotionRange.min, kEmotionRange.max));
+  Eigen::MatrixXd weights = matrix_field(top["weights"], outputs, kMaxModelWeight);
   if (weights.rows() != centres.rows())
-    throw DataError("\"weights\" has " + std::to_string(weights.rows()) + " rows but \"centres\" " +
-                    std::to_string(centres.rows()) + " (one weight row per centre)");
-  const nlohmann::json& sv = field(j, "standard_values");
-  if (!sv.is_array() || sv.size() != static_cast<std::size_t>(outputs))
-    throw DataError("\"standard_values\" must be a list of " + std::to_string(outputs) + " numbers");
-  model->standard_values_.resize(outputs);
-  for (Eigen::Index k = 0; k < outputs; ++k) {
-    const nlohmann::json& v = sv[static_cast<std::size_t>(k)];
-    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0)
-      throw DataError("\"standard_values\"[" + std::to_string(k) + "] must be a finite number > 0");
-    model->standard_values_(k) = v.get<double>();
+    top["weights"].fail("has " + std::to_string(weights.rows()) + " rows but \"centres\" " +
+                        std::to_string(centres.rows()) + " (one weight row per centre)");
+  // A standard value is the spread of one coordinate's displacement over the
+  // training set (base units), or 1 where the coordinate does not move.
+  const std::vector<double> sv =
+      top["standard_values"].numbers(static_cast<std::size_t>(outputs), kMinStandardValue, kMaxStandardValue);
+  model->standard_values_ = Eigen::Map<const Eigen::VectorXd>(sv.data(), outputs);
+  if (const auto labels_value = top.optional("centre_labels")) {
+    JsonValue labels = *labels_value;
+    labels.expect_array(static_cast<std::size_t>(centres.rows()));
+    for (std::size_t i = 0; i < labels.size(); ++i) model->labels_.push_back(labels.at(i).string());
   }
-  if (j.contains("centre_labels")) {
-    const nlohmann::json& labels = j["centre_labels"];
-    if (!labels.is_array() || labels.size() != static_cast<std::size_t>(centres.rows()))
-      throw DataError("\"centre_labels\" must list one string per centre (" + std::to_string(centres.rows()) + ")");
-    for (const auto& l : labels) {
-      if (!l.is_string()) throw DataError("\"centre_labels\" must hold strings");
-      model->labels_.push_back(l.get<std::string>());
-    }
+  // Provenance only, shown to people: an object of at most a few levels (the reader's
+  // depth limit already bounds any walk over it).
+  if (const auto training = top.optional("training")) {
+    if (!training->is_object()) training->fail("expected an object, got " + training->type_name());
+    model->training_ = training->raw();
   }
-  if (j.contains("training")) model->training_ = j["training"];
   const Eigen::Index m = centres.rows();
   model->network_ = RbfNetwork::from_parts(std::move(centres), Eigen::VectorXd::Constant(m, sigma), std::move(weights));
   model->finish();

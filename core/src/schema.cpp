@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/json_reader.h"
 #include "mien/paths.h"
 #include "mien/types.h"
 
@@ -37,10 +38,10 @@ struct Reader {
     return v.get<std::string>();
   }
 
+  /// Checked on the 64-bit value, so 4294967297 is not read as 1.
   int int_member(const json& object, const std::string& key, const std::string& where) const {
     const json& v = member(object, key, where);
-    if (!v.is_number_integer()) fail(where, "\"" + key + "\" must be an integer");
-    return v.get<int>();
+    return static_cast<int>(JsonValue(v, file, where.empty() ? key : where + "." + key).integer(-1000000, 1000000));
   }
 
   std::vector<int> index_list(const json& object, const std::string& key, int count,
@@ -48,13 +49,8 @@ struct Reader {
     const json& v = member(object, key, where);
     if (!v.is_array() || v.empty()) fail(where, "\"" + key + "\" must be a non-empty list of indices");
     std::vector<int> out;
-    for (const json& e : v) {
-      if (!e.is_number_integer()) fail(where, "\"" + key + "\" must hold integers");
-      int i = e.get<int>();
-      if (i < 0 || i >= count)
-        fail(where, "\"" + key + "\" index " + std::to_string(i) + " is outside 0.." + std::to_string(count - 1));
-      out.push_back(i);
-    }
+    const JsonValue list(v, file, where.empty() ? key : where + "." + key);
+    for (std::size_t k = 0; k < list.size(); ++k) out.push_back(static_cast<int>(list.at(k).integer(0, count - 1)));
     return out;
   }
 };
@@ -63,12 +59,7 @@ struct Reader {
 
 Schema Schema::load(const std::filesystem::path& path) {
   const Reader r{path.string()};
-  json doc;
-  try {
-    doc = json::parse(read_file(path));
-  } catch (const json::exception& e) {
-    r.fail("", std::string("invalid JSON: ") + e.what());
-  }
+  const json doc = read_json_file(path, kSmallJsonLimits);
   if (!doc.is_object()) r.fail("", "expected a JSON object");
   if (r.string_member(doc, "format", "") != "mien-schema") r.fail("", "\"format\" is not \"mien-schema\"");
   if (int v = r.int_member(doc, "version", ""); v != 1)
@@ -84,7 +75,9 @@ Schema Schema::load(const std::filesystem::path& path) {
       r.fail("emotions[" + std::to_string(i) + "]", "expected \"" + std::string(kEmotionNames[i]) + "\"");
 
   std::set<std::string> groups;
-  for (const json& g : r.member(doc, "groups", "")) {
+  const json& group_list = r.member(doc, "groups", "");
+  if (!group_list.is_array()) r.fail("groups", "must be a list of strings");
+  for (const json& g : group_list) {
     if (!g.is_string()) r.fail("groups", "must hold strings");
     groups.insert(g.get<std::string>());
   }

@@ -1,12 +1,15 @@
 #include "mien/training_set.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/emotion.h"
 #include "mien/face_frame.h"
+#include "mien/json_reader.h"
 #include "mien/paths.h"
 #include "annotation_json.h"
 
@@ -17,6 +20,9 @@ namespace mien {
 namespace {
 
 constexpr const char* kFormat = "mien-trainingset";
+// Displacements (base units) a file may hold at all; training_samples() then refuses
+// anything over kMaxPlausibleDisplacement with the point named.
+constexpr double kMaxStoredDisplacement = 1e3;
 
 struct SetReader {
   fs::path file;
@@ -27,48 +33,43 @@ struct SetReader {
     throw FileError(file.string(), where.empty() ? problem : where + ": " + problem);
   }
 
-  EmotionVector emotion(const json& v, const std::string& where) const {
-    if (!v.is_array() || v.size() != kEmotionCount)
-      fail(where, "\"emotion\" must be a list of 6 numbers (" + std::string(kEmotionNames[0]) + ", ..., " +
-                      std::string(kEmotionNames[kEmotionCount - 1]) + ")");
+  /// Six slider values, each inside the sliders' range (emotion.h): a set that says
+  /// happy=1e308 would train a model that no later synth can use.
+  EmotionVector emotion(const JsonValue& v) const {
+    const std::vector<double> values = v.numbers(kEmotionCount, kEmotionRange.min, kEmotionRange.max);
     EmotionVector e{};
-    for (std::size_t i = 0; i < kEmotionCount; ++i) {
-      if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-        fail(where, "\"emotion\"[" + std::to_string(i) + "] is not a finite number");
-      e[i] = v[i].get<double>();
-    }
+    std::copy(values.begin(), values.end(), e.begin());
     return e;
   }
 
   /// An annotation given by path (relative to the set) or inline.
-  Annotation annotation(const json& v, const std::string& where, fs::path& path_out) const {
+  Annotation annotation(const JsonValue& v, fs::path& path_out) const {
     if (v.is_string()) {
-      path_out = v.get<std::string>();
-      if (path_out.empty()) fail(where, "empty annotation path");
+      path_out = v.string();
+      if (path_out.empty()) v.fail("empty annotation path");
       const fs::path resolved = path_out.is_absolute() ? path_out : dir / path_out;
       try {
         return read_annotation(resolved, schema);
       } catch (const FileError& e) {
-        fail(where, e.what());
+        v.fail(e.what());
       }
     }
     if (v.is_object()) {
       path_out.clear();
-      detail::AnnotationJson a = detail::annotation_from_json(v, file.string(), where, false);
+      detail::AnnotationJson a = detail::annotation_from_json(v.raw(), file.string(), v.place(), false);
       if (!a.schema.empty() && a.schema != schema.name())
-        fail(where, "annotation uses schema \"" + a.schema + "\", expected \"" + schema.name() + "\"");
+        v.fail("annotation uses schema " + quote_for_message(a.schema) + ", expected \"" + schema.name() + "\"");
       if (a.annotation.points.size() > schema.size())
-        fail(where, "annotation has " + std::to_string(a.annotation.points.size()) + " points; the schema has " +
-                        std::to_string(schema.size()));
+        v.fail("annotation has " + std::to_string(a.annotation.points.size()) + " points; the schema has " +
+               std::to_string(schema.size()));
       return a.annotation;
     }
-    fail(where, "expected an annotation path or an inline annotation object");
+    v.fail("expected an annotation path or an inline annotation object, got " + v.type_name());
   }
 
-  std::string string_or_empty(const json& object, const char* key, const std::string& where) const {
-    if (!object.contains(key) || object[key].is_null()) return {};
-    if (!object[key].is_string()) fail(where, std::string("\"") + key + "\" must be a string");
-    return object[key].get<std::string>();
+  static std::string string_or_empty(const JsonValue& object, const char* key) {
+    const auto v = object.optional(key);
+    return v ? v->string() : std::string();
   }
 };
 
@@ -78,58 +79,48 @@ json emotion_json(const EmotionVector& e) { return json(std::vector<double>(e.be
 
 TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
   const SetReader r{path, path.parent_path(), schema};
-  json doc;
-  try {
-    doc = json::parse(read_file(path));
-  } catch (const json::exception& e) {
-    r.fail("", std::string("invalid JSON: ") + e.what());
-  }
-  if (!doc.is_object()) r.fail("", "expected a JSON object");
-  if (r.string_or_empty(doc, "format", "") != kFormat) r.fail("", "\"format\" is not \"mien-trainingset\"");
-  if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
-    r.fail("", "unsupported or missing \"version\" (this build reads version 1)");
-  if (doc.contains("emotions")) {
-    const json& names = doc["emotions"];
-    if (!names.is_array() || names.size() != kEmotionCount) r.fail("emotions", "expected the 6 emotion names");
+  const json doc = read_json_file(path, kLargeJsonLimits);
+  JsonValue top(doc, path.string());
+  top.expect_object();
+  top["format"].expect_string(kFormat);
+  top["version"].integer(1, 1);
+  if (const auto names = top.optional("emotions")) {
+    JsonValue list = *names;
+    list.expect_array(kEmotionCount);
     for (std::size_t i = 0; i < kEmotionCount; ++i)
-      if (!names[i].is_string() || names[i].get<std::string>() != kEmotionNames[i])
-        r.fail("emotions[" + std::to_string(i) + "]",
-               "expected \"" + std::string(kEmotionNames[i]) + "\" (mien's emotion order is binding)");
+      if (list.at(i).string() != kEmotionNames[i])
+        list.at(i).fail("expected \"" + std::string(kEmotionNames[i]) + "\" (mien's emotion order is binding)");
   }
-  if (const std::string s = r.string_or_empty(doc, "schema", ""); !s.empty() && s != schema.name())
-    r.fail("schema", "set uses schema \"" + s + "\", expected \"" + schema.name() + "\"");
+  if (const std::string s = SetReader::string_or_empty(top, "schema"); !s.empty() && s != schema.name())
+    r.fail("schema", "set uses schema " + quote_for_message(s) + ", expected \"" + schema.name() + "\"");
 
   TrainingSet set;
   set.file = path;
-  set.description = r.string_or_empty(doc, "description", "");
-  set.provenance = r.string_or_empty(doc, "provenance", "");
+  set.description = SetReader::string_or_empty(top, "description");
+  set.provenance = SetReader::string_or_empty(top, "provenance");
 
-  if (doc.contains("subjects")) {
-    const json& subjects = doc["subjects"];
-    if (!subjects.is_array()) r.fail("subjects", "must be a list");
+  if (const auto subjects_value = top.optional("subjects")) {
+    JsonValue subjects = *subjects_value;
+    subjects.expect_array();
     std::set<std::string> ids;
     for (std::size_t i = 0; i < subjects.size(); ++i) {
-      const std::string where = "subjects[" + std::to_string(i) + "]";
-      const json& s = subjects[i];
-      if (!s.is_object()) r.fail(where, "expected an object");
+      JsonValue s = subjects.at(i);
+      s.expect_object();
       Subject subject;
-      subject.id = r.string_or_empty(s, "id", where);
-      if (subject.id.empty()) r.fail(where, "missing \"id\"");
-      if (!ids.insert(subject.id).second) r.fail(where, "duplicate id \"" + subject.id + "\"");
-      if (!s.contains("neutral")) r.fail(where, "missing \"neutral\"");
-      subject.neutral = r.annotation(s["neutral"], where + ".neutral", subject.neutral_path);
-      if (s.contains("expressive")) {
-        const json& list = s["expressive"];
-        if (!list.is_array()) r.fail(where + ".expressive", "must be a list");
+      subject.id = SetReader::string_or_empty(s, "id");
+      if (subject.id.empty()) s.fail("missing \"id\"");
+      if (!ids.insert(subject.id).second) s.fail("duplicate id " + quote_for_message(subject.id));
+      subject.neutral = r.annotation(s["neutral"], subject.neutral_path);
+      if (const auto list_value = s.optional("expressive")) {
+        JsonValue list = *list_value;
+        list.expect_array();
         for (std::size_t j = 0; j < list.size(); ++j) {
-          const std::string ewhere = where + ".expressive[" + std::to_string(j) + "]";
-          const json& e = list[j];
-          if (!e.is_object()) r.fail(ewhere, "expected an object");
+          JsonValue e = list.at(j);
+          e.expect_object();
           ExpressiveEntry entry;
-          if (!e.contains("annotation")) r.fail(ewhere, "missing \"annotation\"");
-          entry.annotation = r.annotation(e["annotation"], ewhere, entry.annotation_path);
-          if (e.contains("emotion") && !e["emotion"].is_null()) {
-            entry.emotion = r.emotion(e["emotion"], ewhere);
+          entry.annotation = r.annotation(e["annotation"], entry.annotation_path);
+          if (const auto emotion = e.optional("emotion")) {
+            entry.emotion = r.emotion(*emotion);
             entry.labelled = true;
           }
           subject.expressive.push_back(std::move(entry));
@@ -139,32 +130,21 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
     }
   }
 
-  if (doc.contains("samples")) {
-    const json& samples = doc["samples"];
-    if (!samples.is_array()) r.fail("samples", "must be a list");
+  if (const auto samples_value = top.optional("samples")) {
+    JsonValue samples = *samples_value;
+    samples.expect_array();
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const std::string where = "samples[" + std::to_string(i) + "]";
-      const json& s = samples[i];
-      if (!s.is_object()) r.fail(where, "expected an object");
+      JsonValue s = samples.at(i);
+      s.expect_object();
       DerivedSample d;
-      if (!s.contains("emotion")) r.fail(where, "missing \"emotion\"");
-      d.emotion = r.emotion(s["emotion"], where);
-      const std::size_t n = 2 * schema.size();
-      if (!s.contains("displacement") || !s["displacement"].is_array() || s["displacement"].size() != n)
-        r.fail(where, "\"displacement\" must be a list of " + std::to_string(n) + " numbers" +
-                          (s.contains("displacement") && s["displacement"].is_array()
-                               ? " (got " + std::to_string(s["displacement"].size()) + ")"
-                               : ""));
-      for (std::size_t k = 0; k < n; ++k) {
-        const json& v = s["displacement"][k];
-        if (!v.is_number() || !std::isfinite(v.get<double>()))
-          r.fail(where, "\"displacement\"[" + std::to_string(k) + "] is not a finite number");
-        d.displacement.push_back(v.get<double>());
-      }
-      d.origin = r.string_or_empty(s, "origin", where);
+      d.emotion = r.emotion(s["emotion"]);
+      // The plausibility bound itself is checked with a clearer message by
+      // training_samples(); here only what no expression can hold.
+      d.displacement = s["displacement"].numbers(2 * schema.size(), -kMaxStoredDisplacement, kMaxStoredDisplacement);
+      d.origin = SetReader::string_or_empty(s, "origin");
       if (d.origin != "measured" && d.origin != "authored")
-        r.fail(where, "\"origin\" must be \"measured\" or \"authored\"");
-      d.note = r.string_or_empty(s, "note", where);
+        s.fail("\"origin\" must be \"measured\" or \"authored\"");
+      d.note = SetReader::string_or_empty(s, "note");
       set.samples.push_back(std::move(d));
     }
   }

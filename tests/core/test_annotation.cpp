@@ -224,17 +224,17 @@ TEST_CASE("annotation: bad files are FileErrors naming the file and the problem"
   mien::write_annotation(dir / "ok.json", mien::Annotation{random_points(30, 1), {}});
   const std::string json = mien::read_file(dir / "ok.json");
   write_text(dir / "truncated.json", json.substr(0, json.size() / 2));
-  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "truncated.json"), doctest::Contains("truncated.json: invalid JSON"),
+  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "truncated.json"), doctest::Contains("truncated.json: not valid JSON"),
                        mien::FileError);
   write_text(dir / "null.json", R"({"format":"mien-annotation","version":1,"schema":"fcp30","points":[[1,2],[null,3]]})");
   CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "null.json"),
-                       doctest::Contains("null.json: points[1]: expected [x, y] with two numbers, got [null,3]"),
+                       doctest::Contains("null.json: points[1][0]: expected a number, got null"),
                        mien::FileError);
   write_text(dir / "placed.json", R"({"format":"mien-annotation","version":1,"placed":3,"points":[[1,2]]})");
-  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "placed.json"), doctest::Contains("\"placed\" is 3"),
+  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "placed.json"), doctest::Contains("placed: is 3 but"),
                        mien::FileError);
   write_text(dir / "format.json", R"({"format":"something","version":1,"points":[]})");
-  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "format.json"), doctest::Contains("\"format\""), mien::FileError);
+  CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "format.json"), doctest::Contains("format.json: format: is"), mien::FileError);
   mien::write_point_file(dir / "68.json", random_points(68, 2));
   CHECK_THROWS_WITH_AS(mien::read_annotation(dir / "68.json"), doctest::Contains("schema \"ibug68\""), mien::FileError);
   CHECK(mien::read_fcp30(dir / "68.json").size() == 30);  // ...but maps as a point file

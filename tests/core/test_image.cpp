@@ -133,8 +133,7 @@ TEST_CASE("image: missing, empty, corrupt and truncated files are FileErrors") {
   std::string corrupt = png;
   for (std::size_t i = 60; i < corrupt.size() - 20; ++i) corrupt[i] = static_cast<char>(0x5a ^ i);
   write_bytes(dir / "corrupt.png", corrupt);
-  CHECK_THROWS_WITH_AS(mien::load_image(dir / "corrupt.png"), doctest::Contains("corrupt.png: corrupt or truncated"),
-                       mien::FileError);
+  CHECK_THROWS_WITH_AS(mien::load_image(dir / "corrupt.png"), doctest::Contains("corrupt.png: "), mien::FileError);
   // Cut PNGs: mid-IDAT, and just before IEND.
   for (std::size_t cut : {png.size() / 2, png.size() - 12, std::size_t{20}}) {
     INFO("PNG cut at ", cut, " of ", png.size());
@@ -151,6 +150,24 @@ TEST_CASE("image: missing, empty, corrupt and truncated files are FileErrors") {
   }
   write_bytes(dir / "cut.jpg", jpg.substr(0, jpg.size() / 2));
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "cut.jpg"), doctest::Contains("truncated JPEG"), mien::FileError);
+}
+
+TEST_CASE("image: a PNG whose pixel data fail their CRC is refused, naming the chunk") {
+  const auto dir = mien::test::temp_dir("image-crc");
+  const mien::Image picture = random_image(32, 32, 3, 4);
+  mien::save_png(dir / "good.png", picture);
+  const std::string png = mien::read_file(dir / "good.png");
+  const auto idat = png.find("IDAT");
+  REQUIRE(idat != std::string::npos);
+  // One bit flipped in the compressed pixels, the chunk structure left whole: stb_image
+  // alone decodes some such files into a wrong picture without complaint.
+  std::string damaged = png;
+  damaged[idat + 4 + 10] = static_cast<char>(damaged[idat + 4 + 10] ^ 0x01);
+  write_bytes(dir / "damaged.png", damaged);
+  CHECK_THROWS_WITH_AS(mien::load_image(dir / "damaged.png"),
+                       doctest::Contains("damaged.png: corrupt PNG: chunk 1 (IDAT) fails its CRC check"), mien::FileError);
+  // Control: the undamaged file loads and round-trips exactly.
+  CHECK(mien::load_image(dir / "good.png").pixels == picture.pixels);
 }
 
 TEST_CASE("image: a real London JPEG cut short is a FileError") {

@@ -378,17 +378,17 @@ TEST_CASE("model: bad model files are FileErrors naming the file and the problem
   CHECK_THROWS_WITH_AS(mien::load_model(variant("order.json", [](auto& j) { std::swap(j["emotions"][0], j["emotions"][1]); })),
                        doctest::Contains("emotion order is binding"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("rows.json", [](auto& j) { j["weights"].erase(0); })),
-                       doctest::Contains("\"weights\" has 6 rows but \"centres\" 7"), FileError);
+                       doctest::Contains("weights: has 6 rows but \"centres\" 7"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("cols.json", [](auto& j) { j["weights"][2].erase(0); })),
-                       doctest::Contains("\"weights\"[2] must be a list of 60 numbers (got 59)"), FileError);
+                       doctest::Contains("weights[2]: expected a list of 60, got 59 entries"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("centre.json", [](auto& j) { j["centres"][1].push_back(0.0); })),
-                       doctest::Contains("\"centres\"[1] must be a list of 6"), FileError);
+                       doctest::Contains("centres[1]: expected a list of 6"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("nan.json", [](auto& j) { j["weights"][0][4] = nullptr; })),
-                       doctest::Contains("\"weights\"[0][4] is not a finite number"), FileError);
+                       doctest::Contains("weights[0][4]: expected a number, got null"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("sd.json", [](auto& j) { j["standard_values"][9] = 0.0; })),
-                       doctest::Contains("\"standard_values\"[9]"), FileError);
+                       doctest::Contains("standard_values[9]: is 0, outside"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("sigma.json", [](auto& j) { j["sigma"] = -1.0; })),
-                       doctest::Contains("\"sigma\" must be"), FileError);
+                       doctest::Contains("sigma: is -1, outside"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("kind.json", [](auto& j) { j["kind"] = "rbn7"; })),
                        doctest::Contains("unknown model kind"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("type.json", [](auto& j) { j["sigma"] = "wide"; })),

@@ -87,7 +87,7 @@ TEST_CASE("schema: load errors name the file and the entry") {
                        mien::FileError);
 
   write_text(dir / "truncated.json", good.substr(0, good.size() / 2));
-  CHECK_THROWS_WITH_AS(Schema::load(dir / "truncated.json"), doctest::Contains("invalid JSON"), mien::FileError);
+  CHECK_THROWS_WITH_AS(Schema::load(dir / "truncated.json"), doctest::Contains("not valid JSON"), mien::FileError);
 
   auto edited = [&](const std::string& from, const std::string& to) {
     std::string t = good;
@@ -98,7 +98,7 @@ TEST_CASE("schema: load errors name the file and the entry") {
     return dir / "edited.json";
   };
   CHECK_THROWS_WITH_AS(Schema::load(edited("\"ibug68\": [45]", "\"ibug68\": [68]")),
-                       doctest::Contains("points[16]: \"ibug68\" index 68 is outside 0..67"), mien::FileError);
+                       doctest::Contains("points[16].ibug68[0]: is 68, outside 0..67"), mien::FileError);
   CHECK_THROWS_WITH_AS(Schema::load(edited("\"group\": \"eyes\"", "\"group\": \"ears\"")),
                        doctest::Contains("points[10]: group \"ears\""), mien::FileError);
   CHECK_THROWS_WITH_AS(Schema::load(edited("\"name\": \"brow.L.outer_mid\"", "\"name\": \"brow.L.outer\"")),

@@ -141,24 +141,24 @@ TEST_CASE("training set: bad files name the file and the JSON entry") {
   };
   CHECK_THROWS_WITH_AS(mien::read_training_set(dir / "missing.json"), doctest::Contains("missing.json: cannot open"),
                        mien::FileError);
-  check_file(head + R"("subjects":[)", "invalid JSON");
-  check_file(R"({"format":"mien-model","version":1})", "\"format\" is not \"mien-trainingset\"");
+  check_file(head + R"("subjects":[)", "not valid JSON");
+  check_file(R"({"format":"mien-model","version":1})", "format: is 'mien-model', expected \"mien-trainingset\"");
   check_file(head + R"("emotions":["sad","happy","angry","fear","surprised","disgusted"]})", "emotions[0]: expected \"happy\"");
   check_file(head + R"("subjects":[{"id":"a","neutral":"nowhere.json"}]})", "subjects[0].neutral: ");
   check_file(head + R"("subjects":[{"id":"a","neutral":{"points":[[1,2]]}},{"id":"a","neutral":{"points":[]}}]})",
-             "subjects[1]: duplicate id \"a\"");
+             "subjects[1]: duplicate id 'a'");
   check_file(head + R"("subjects":[{"id":"a","neutral":{"points":[[1,2]]},"expressive":[{"annotation":{"points":[]},"emotion":[1,0]}]}]})",
-             "subjects[0].expressive[0]: \"emotion\" must be a list of 6 numbers");
+             "subjects[0].expressive[0].emotion: expected a list of 6, got 2 entries");
   check_file(head + R"("subjects":[{"id":"a","neutral":{"points":[[1,null]]}}]})",
-             "subjects[0].neutral: points[0]: expected [x, y] with two numbers");
+             "subjects[0].neutral.points[0][1]: expected a number, got null");
   check_file(head + R"("samples":[{"emotion":[1,0,0,0,0,0],"displacement":[1,2,3],"origin":"measured"}]})",
-             "samples[0]: \"displacement\" must be a list of 60 numbers (got 3)");
+             "samples[0].displacement: expected a list of 60, got 3 entries");
   std::string zeros = "0";
   for (int i = 1; i < 60; ++i) zeros += ",0";
   check_file(head + R"("samples":[{"emotion":[1,0,0,0,0,0],"displacement":[)" + zeros + R"(],"origin":"guessed"}]})",
              "samples[0]: \"origin\" must be \"measured\" or \"authored\"");
   check_file(head + R"("samples":[{"emotion":[1,0,0,0,0,0],"displacement":[)" + zeros + R"(,1e999],"origin":"measured"}]})",
-             "invalid JSON");  // 1e999 overflows: nlohmann refuses it while parsing
+             "not valid JSON");  // 1e999 overflows: nlohmann refuses it while parsing
 
   // A missing annotation file: both the set and the annotation are named.
   write_text(dir / "set.json", head + R"("subjects":[{"id":"a","neutral":"gone.json"}]})");
@@ -195,7 +195,12 @@ TEST_CASE("training set: incomplete or degenerate labelled entries are DataError
 TEST_CASE("training set: an implausible displacement is a DataError naming the entry and the point") {
   const auto dir = mien::test::temp_dir("trainingset-implausible");
   mien::TrainingSet set = example_set();
-  set.samples[0].displacement[2 * 24 + 1] = 1e308;  // a typo'd lower-lip y, far beyond any face
+  set.samples[0].displacement[2 * 24 + 1] = 1e308;  // far beyond any face: refused on reading, naming the field
+  mien::write_training_set(dir / "set.json", set);
+  CHECK_THROWS_WITH_AS(mien::read_training_set(dir / "set.json"),
+                       doctest::Contains("set.json: samples[0].displacement[49]: is 1e+308, outside [-1000, 1000]"),
+                       mien::FileError);
+  set.samples[0].displacement[2 * 24 + 1] = 5.0;  // a typo'd lower-lip y: readable, refused for training
   mien::write_training_set(dir / "set.json", set);
   const auto read = mien::read_training_set(dir / "set.json");
   CHECK_THROWS_WITH_AS(read.training_samples(), doctest::Contains("samples[0]: displacement of point 24 (y)"),

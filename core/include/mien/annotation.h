@@ -30,6 +30,11 @@ namespace mien {
 
 enum class PointLayout { fcp30, ibug68, frl189, other };
 
+/// Coordinates a point file may hold, pixels, either sign: far beyond the largest image
+/// (16384 px); a value past it is a corrupt file, not a face, and would overflow the
+/// squares of the face-frame and mesh computations.
+inline constexpr double kMaxCoordinate = 1e6;
+
 /// A point file as read: its points in pixels and what layout their count implies.
 struct PointSet {
   Shape points;

@@ -100,8 +100,10 @@ std::vector<std::string> model_kinds();
 /// The paper's sigma for a kind (rbn1 0.5, rbn2 1); nullopt for kinds without one.
 std::optional<double> paper_sigma(const std::string& kind);
 
-/// Rebuilds a model from its JSON. DataError naming the bad field.
-std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j);
+/// Rebuilds a model from its JSON. FileError naming `file` and the bad field: every
+/// number is checked for finiteness and range, and the model is refused when its
+/// outputs within the sliders' range cannot be a face.
+std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j, const std::string& file = "model");
 
 /// FileError(path, problem) for a missing/unreadable file, bad JSON, wrong format or
 /// version, wrong emotion order or schema, mismatched shapes, non-finite numbers.

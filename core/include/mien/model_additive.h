@@ -62,9 +62,9 @@ class AdditiveModel final : public ExpressionModel {
   /// system. `sigma` is the correction kernel's width (default: see .cpp).
   static TrainResult train(const std::vector<TrainingSample>& samples, std::optional<double> sigma,
                            const std::string& provenance);
-  /// Rebuilds from a model file's JSON (kind "additive"). FileError-free: DataError on
-  /// bad content (the caller adds the path).
-  static std::unique_ptr<AdditiveModel> from_json(const nlohmann::json& j);
+  /// Rebuilds from a model file's JSON (kind "additive"). FileError naming `file` and the
+  /// field for a missing, mistyped, non-finite or out-of-range value.
+  static std::unique_ptr<AdditiveModel> from_json(const nlohmann::json& j, const std::string& file = "model");
 
  private:
   void finish_curves();  // computes slopes from knots

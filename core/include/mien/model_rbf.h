@@ -36,8 +36,9 @@ class RbfModel final : public ExpressionModel {
   /// Trains kind "rbn1" or "rbn2" (see train_model in model.h for the rules).
   static TrainResult train(const std::vector<TrainingSample>& samples, const TrainOptions& options,
                            const std::string& provenance);
-  /// Rebuilds from a model file's JSON (kind "rbn1"/"rbn2"). DataError naming the field.
-  static std::unique_ptr<RbfModel> from_json(const nlohmann::json& j);
+  /// Rebuilds from a model file's JSON (kind "rbn1"/"rbn2"). FileError naming `file` and
+  /// the field for a missing, mistyped, non-finite or out-of-range value.
+  static std::unique_ptr<RbfModel> from_json(const nlohmann::json& j, const std::string& file = "model");
 
   std::string kind() const override { return kind_; }
   void displacement(const EmotionVector& emotion, double* out) const override;
