@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "mien/paths.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
 
@@ -25,6 +26,7 @@ int cmd_convert(const Args& args) {
   if (ext != ".json" && ext != ".pts" && ext != ".tem")
     throw UsageError("output " + out.string() + ": unknown format '" + ext + "' (use .json, .pts or .tem)");
 
+  refuse_outputs_over_inputs({{"the output", out}}, {{"the input", in}});
   PointSet points = read_point_file(in);
   const bool to_fcp30 = p.has("fcp30") || ext == ".json";
   if (to_fcp30 && points.layout != PointLayout::fcp30) {

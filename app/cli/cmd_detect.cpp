@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "detect/landmark_detector.h"
+#include "mien/paths.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
 #include "mien/image.h"
@@ -19,6 +20,7 @@ int cmd_detect(const Args& args) {
   if (!p.parse(args)) return 0;
   const std::string image_path = p.positional()[0];
   const std::filesystem::path out = p.required("output");
+  refuse_outputs_over_inputs({{"--output", out}}, {{"the photo", image_path}});
   if (!detect::detection_available())
     throw Error("automatic landmarks are not available in this build (needs libdlib-dev and libdlib-data)");
   const Image image = load_image(image_path, 3);

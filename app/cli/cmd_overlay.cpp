@@ -28,6 +28,8 @@ int cmd_overlay(const Args& args) {
   require_extension(out, ".png", "--output");
   const int scale = p.int_value("scale", 2);
   if (scale < 1 || scale > 8) throw UsageError("--scale: expected 1 to 8");
+  const FaceFiles files = face_files(p);
+  refuse_outputs_over_inputs({{"--output", out}}, {{"--face", files.image}, {"--fcp", files.points}});
 
   const NeutralFace neutral = load_neutral_face(p, 3);
   const Image& face = neutral.image;

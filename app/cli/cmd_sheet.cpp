@@ -109,6 +109,9 @@ int cmd_sheet(const Args& args) {
   const int tile = p.int_value("tile", 192);
   if (tile < 32 || tile > 1024) throw UsageError("--tile must be between 32 and 1024 pixels");
   const Backend backend = parse_backend(p.value_or("backend", "cpu"));
+  const FaceFiles files = face_files(p);
+  refuse_outputs_over_inputs({{"--output", out}},
+                             {{"--face", files.image}, {"--fcp", files.points}, {"--model", model_path}});
 
   const NeutralFace input = load_neutral_face(p, 3);
   const Image& face = input.image;

@@ -37,15 +37,28 @@ int cmd_synth(const Args& args) {
   // leave a PNG behind.
   require_extension(out, ".png", "--output");
   if (const auto pts = p.value("points-out")) require_point_extension(*pts, "--points-out");
+  const FaceFiles files = face_files(p);
+  refuse_outputs_over_inputs({{"--output", out}, {"--points-out", p.value_or("points-out", "")}},
+                             {{"--face", files.image}, {"--fcp", files.points}, {"--model", model_path}});
 
   const NeutralFace input = load_neutral_face(p);
   const Image& face = input.image;
   const Shape& neutral = input.points;
   const std::string& face_path = input.files.image;
   const auto model = load_model(model_path);
+  // Past this point the inputs were all read and checked; what fails now is the pair.
+  const auto pair_problem = [&](const Error& e) {
+    return FileError(model_path, std::string("on the face ") + input.files.points + ": " + e.what());
+  };
 
-  const FaceRig rig = build_face_rig(neutral, face.width, face.height);
-  const SynthesizedFace synthesized = synthesize_face(rig, *model, emotion);
+  FaceRig rig;
+  SynthesizedFace synthesized;
+  try {
+    rig = build_face_rig(neutral, face.width, face.height);
+    synthesized = synthesize_face(rig, *model, emotion);
+  } catch (const DataError& e) {
+    throw pair_problem(e);
+  }
   const Shape& expressive = synthesized.points;
   const auto& folds = synthesized.foldovers;
   if (!folds.empty())
@@ -56,20 +69,17 @@ int cmd_synth(const Args& args) {
 
   Backend used = Backend::cpu;
   const Image result = render_on(backend, face, rig, synthesized, &used);
-  // The points first: if they cannot be written (unwritable folder, non-finite
-  // coordinates), no PNG is left behind either.
+  // Both outputs or neither: a failure writing either leaves every existing file as it
+  // was (a --points-out file that existed before is never removed).
+  OutputTransaction outputs;
   if (const auto pts = p.value("points-out")) {
     if (std::filesystem::path(*pts).extension() == ".json")
       write_annotation(*pts, Annotation{expressive, std::filesystem::absolute(face_path)});
     else
       write_point_file(*pts, expressive);
   }
-  try {
-    save_png(out, result);
-  } catch (const Error&) {
-    if (const auto pts = p.value("points-out")) std::filesystem::remove(*pts);  // no half-done output
-    throw;
-  }
+  save_png(out, result);
+  outputs.commit();
 
   const double max_move = synthesized.largest_move_px;
   std::printf("wrote %s (%dx%d, %s, model %s, emotion %s, largest FCP move %.2f px)\n", out.c_str(),

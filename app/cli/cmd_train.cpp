@@ -11,6 +11,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/cli.h"
+#include "mien/paths.h"
 #include "mien/draw.h"
 #include "mien/error.h"
 #include "mien/image.h"
@@ -149,8 +150,23 @@ int cmd_train(const Args& args) {
   require_extension(out, ".json", "--output");
   if (plot_path) require_extension(*plot_path, ".png", "--sigma-plot");
   if (plot_path && !options.auto_sigma) throw UsageError("--sigma-plot needs --sigma auto");
+  refuse_outputs_over_inputs({{"--output", out}, {"--sigma-plot", plot_path.value_or("")}},
+                             {{"the training set", set_path}});
 
   const TrainingSet set = read_training_set(set_path);
+  {
+    // The annotation files the set names are inputs too.
+    const std::filesystem::path dir = std::filesystem::path(set_path).parent_path();
+    std::vector<NamedPath> inputs;
+    auto add = [&](const std::filesystem::path& rel) {
+      if (!rel.empty()) inputs.push_back({"the set's annotation", rel.is_absolute() ? rel : dir / rel});
+    };
+    for (const Subject& s : set.subjects) {
+      add(s.neutral_path);
+      for (const ExpressiveEntry& e : s.expressive) add(e.annotation_path);
+    }
+    refuse_outputs_over_inputs({{"--output", out}, {"--sigma-plot", plot_path.value_or("")}}, inputs);
+  }
   const auto start = std::chrono::steady_clock::now();
   TrainResult result;
   try {
@@ -164,17 +180,16 @@ int cmd_train(const Args& args) {
   for (const auto& note : result.notes) std::printf("note: %s\n", note.c_str());
   if (plot_path && !result.sigma_search)
     throw UsageError("--sigma-plot: the " + options.kind + " model has no sigma to search (use rbn1 or rbn2)");
+  // The plot and the model together or neither: a failing model write leaves an
+  // existing plot (and model) as they were.
+  OutputTransaction outputs;
   if (plot_path) {
     const std::string title = "leave-one-out error vs sigma: " + options.kind + ", " +
                               std::to_string(result.samples) + " samples + neutral";
     save_png(*plot_path, sigma_plot(*result.sigma_search, title, paper_sigma(options.kind)));
   }
-  try {
-    save_model(out, *result.model);
-  } catch (const Error&) {
-    if (plot_path) std::filesystem::remove(*plot_path);  // no partial output
-    throw;
-  }
+  save_model(out, *result.model);
+  outputs.commit();
 
   const TrainReport& r = result.report;
   std::printf("trained %s from %s: %zu samples (+ the neutral at the zero vector)\n", options.kind.c_str(),

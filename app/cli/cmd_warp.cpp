@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/common.h"
+#include "mien/paths.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
 #include "mien/image.h"
@@ -34,6 +35,10 @@ int cmd_warp(const Args& args) {
   if (repeat < 1 || repeat > 10000)
     throw UsageError("--repeat: expected a count from 1 to 10000, got " + std::to_string(repeat));
   require_extension(out, ".png", "--output");
+  refuse_outputs_over_inputs({{"--output", out}}, {{"--image", image_path},
+                                                  {"--from", from_path},
+                                                  {"--to", to_path},
+                                                  {"--triangles", p.value_or("triangles", "")}});
 
   const Image image = load_image(image_path);
   const Shape from = read_point_file(from_path).points;

@@ -176,6 +176,72 @@ teach_steps)
   expect 2 "$MIEN" teach --step 1 -o "$work/x.jpg"; contains ".png"
   expect 1 "$MIEN" teach --step 1 --model "$work/none.json" -o "$work/x.png"; contains "none.json"
   [ ! -e "$work/x.png" ] || fail "a failed teach left a PNG" ;;
+outputs_never_hurt_inputs)
+  # Issue 12: no failed run removes or changes a file that existed before it, and no
+  # output may resolve to one of the command's inputs (symlinks and hard links too).
+  cp "$face" "$work/face.png"; cp "$fcp" "$work/a.json"; cp "$fcp" "$work/b.json"
+  cp "$MIEN_ASSETS/training/default.json" "$work/set.json"
+  md5sum "$work/face.png" "$work/a.json" "$work/b.json" "$work/set.json" > "$work/sums"
+  unchanged() { md5sum --quiet -c "$work/sums" || fail "an input changed: $1"; }
+  # The deletion case of the issue: --points-out onto an existing file, PNG cannot be written.
+  expect 1 "$MIEN" synth --face "$work/face.png" --fcp "$work/a.json" --points-out "$work/b.json" -o /nonexistent/o.png
+  contains "/nonexistent/o.png"; unchanged "--points-out of a failed synth"
+  # ... and the same file as --fcp: refused before any work.
+  expect 2 "$MIEN" synth --face "$work/face.png" --fcp "$work/a.json" --points-out "$work/a.json" -o "$work/o.png"
+  contains "is the same file as --fcp"; unchanged "synth --points-out onto --fcp"
+  expect 2 "$MIEN" synth --face "$work/face.png" --fcp "$work/a.json" -o "$work/face.png"
+  contains "is the same file as --face"
+  ln -s face.png "$work/sym.png"; ln "$work/face.png" "$work/hard.png"
+  expect 2 "$MIEN" synth --face "$work/face.png" --fcp "$work/a.json" -o "$work/sym.png"; contains "same file"
+  expect 2 "$MIEN" synth --face "$work/face.png" --fcp "$work/a.json" -o "$work/hard.png"; contains "same file"
+  expect 2 "$MIEN" overlay --face "$work/face.png" --fcp "$work/a.json" -o "$work/hard.png"; contains "same file"
+  "$MIEN" convert "$work/a.json" "$work/a.pts" > /dev/null || fail "convert to .pts"
+  expect 2 "$MIEN" warp --image "$work/face.png" --from "$work/a.pts" --to "$work/a.pts" -o "$work/sym.png"
+  contains "same file"
+  "$MIEN" convert "$work/a.json" "$work/x.tem" > /dev/null || fail "convert to .tem"
+  cp "$work/x.tem" "$work/x.before"
+  expect 2 "$MIEN" convert "$work/x.tem" "$work/x.tem" --fcp30; contains "same file"
+  cmp -s "$work/x.tem" "$work/x.before" || fail "convert x.tem x.tem changed the file"
+  expect 2 "$MIEN" train "$work/set.json" --kind rbn1 -o "$work/set.json"; contains "same file"
+  unchanged "train onto its training set"
+  # train --sigma-plot OLD.png with a failing model write keeps OLD.png.
+  cp "$face" "$work/OLD.png"; old=$(md5sum < "$work/OLD.png")
+  expect 1 "$MIEN" train "$work/set.json" --kind rbn1 --sigma auto --sigma-plot "$work/OLD.png" -o /nonexistent/m.json
+  [ "$(md5sum < "$work/OLD.png")" = "$old" ] || fail "a failed train changed or removed the existing --sigma-plot"
+  # Replacing an output keeps its mode and writes through a symlink.
+  expect 0 "$MIEN" synth -o "$work/mine.png"; chmod 600 "$work/mine.png"; ln -s mine.png "$work/mine-link.png"
+  expect 0 "$MIEN" synth --emotion happy=1 -o "$work/mine-link.png"
+  [ -L "$work/mine-link.png" ] || fail "the symlink output was replaced by a plain file"
+  [ "$(stat -c %a "$work/mine.png")" = 600 ] || fail "a 0600 output became $(stat -c %a "$work/mine.png")"
+  # A killed writer's temporary is removed by the next write to the folder.
+  sleep 30 & dead=$!; kill $dead; wait $dead 2>/dev/null
+  echo partial > "$work/.o.png.tmp-$dead-0"
+  expect 0 "$MIEN" synth -o "$work/o.png"
+  [ ! -e "$work/.o.png.tmp-$dead-0" ] || fail "the stale temporary of a dead writer was kept"
+  ls -a "$work" | grep -q '\.tmp-' && fail "a temporary file was left behind: $(ls -a "$work")"
+  unchanged "the whole case"; true ;;
+hostile_files)
+  # Issue 12: inputs built to crash or mislead mien are refused, naming the file.
+  crashes="$MIEN_SOURCE/tests/fuzz/crashes"
+  expect 1 "$MIEN" convert "$crashes/annotation_json/issue12-point-nested-70000-deep.json" "$work/o.pts"
+  contains "nested deeper than 32"; contains "issue12-point-nested-70000-deep.json"
+  expect 1 "$MIEN" synth --model "$crashes/model_rbn1/issue12-unclosed-brackets-5MB.json" -o "$work/o.png"
+  contains "nested deeper than 32"
+  expect 1 "$MIEN" synth --model "$crashes/model_rbn1/issue12-weight-1e308.json" -o "$work/o.png"; contains "weights[0][0]"
+  expect 1 "$MIEN" synth --model "$crashes/model_additive/issue12-output-size-minus-1.json" -o "$work/o.png"
+  contains "issue12-output-size-minus-1.json: output_size: is -1"
+  expect 1 "$MIEN" train "$crashes/training_set/issue12-emotion-1e308.json" --kind rbn1 -o "$work/m.json"
+  contains "samples[0].emotion[0]: is 1e+308, outside [-1, 2]"
+  # Two coincident FCPs: refused by synth as by warp, naming the file and the points.
+  "$MIEN" convert "$fcp" "$work/a.pts" > /dev/null || fail "convert"
+  awk 'NR==5 { print "   181.000 188.000"; next } NR==4 { print "   181.000 188.000"; next } { print }' "$work/a.pts" > "$work/dup.pts"
+  expect 1 "$MIEN" synth --face "$face" --fcp "$work/dup.pts" -o "$work/o.png"; contains "dup.pts: points 0 and 1 coincide"
+  # The face frame's points (12 and 14) on one spot: named with the file.
+  awk 'NR==16 || NR==18 { print "   200.000 200.000"; next } { print }' "$work/a.pts" > "$work/frame.pts"
+  expect 1 "$MIEN" synth --face "$face" --fcp "$work/frame.pts" -o "$work/o.png"; contains "frame.pts: points 12 and 14 coincide"
+  printf 'version: 1\nn_points: 1\n{\n1 2\n}\n3 4\n' > "$work/trailer.pts"
+  expect 1 "$MIEN" convert "$work/trailer.pts" "$work/t.json"; contains "trailer.pts: line 6: text after the '}'"
+  [ ! -e "$work/o.png" ] || fail "a refused input left an output" ;;
 *)
   echo "unknown case $case_name"; exit 2 ;;
 esac
