@@ -17,9 +17,21 @@ option(MIEN_BUILD_TESTS "Build the doctest suites and register CTest tests" ON)
 option(MIEN_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(MIEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MIEN_WERROR "Treat warnings as errors" OFF)
+option(MIEN_FUZZ "Build the libFuzzer targets (tests/fuzz; needs clang, implies ASan + UBSan)" OFF)
 
 if(MIEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(MIEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MIEN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Everything instrumented for coverage and checked by the sanitizers; only the fuzz
+  # targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

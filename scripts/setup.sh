@@ -15,6 +15,7 @@ packages=(
   libdlib-dev libdlib-data                              # automatic landmarks (dlib 68-point model)
   libjpeg-dev libblas-dev liblapack-dev                 # dlib's CMake config links these by path
   doctest-dev libbenchmark-dev                          # tests and benchmarks
+  clang libclang-rt-14-dev                              # fuzzing (libFuzzer; .ci/run step 3)
   xvfb xauth xdotool imagemagick                        # the GUI test (virtual display, clicks, screenshots)
 )
 
