@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <imgui.h>
+
 #include "gui/run_program.h"
 #include "mien/defaults.h"
 #include "mien/error.h"
@@ -248,7 +250,12 @@ void App::run_pending_script() {
 
 void App::autosave_if_due() {
   if (!state.options.autosave || !state.face_dirty() || is_bundled(state.face.annotation_path)) return;
-  if (now - state.last_autosave < 5.0 || state.edit.points == state.last_autosaved_points) return;
+  // Every completed edit is written at once (a ~1 KB file, written beside and renamed,
+  // fsync'd: a few ms), so a crash or kill -9 loses none. A drag in progress is not a
+  // completed edit: it is written when the button is released (no ImGui context when
+  // the App is driven headless: nothing is being dragged then).
+  if (state.edit.points == state.last_autosaved_points) return;
+  if (ImGui::GetCurrentContext() != nullptr && ImGui::IsAnyMouseDown()) return;
   state.last_autosave = now;
   try {
     save_face_annotation(autosave_path_for(state.face.annotation_path), state.face.image_path, state.edit.points);

@@ -7,6 +7,7 @@
 
 #include "gui/app.h"
 #include "gui/presets.h"
+#include "gui/state_folder_banner.h"
 
 namespace mien::gui {
 namespace {
@@ -119,6 +120,7 @@ void draw_toolbar(App& app) {
     ImGui::SameLine();
   }
   ImGui::TextDisabled("|  %s", app.title().c_str());
+  draw_state_folder_banner(app.state, app.layout);
 }
 
 void draw_status_bar(App& app) {
@@ -154,7 +156,9 @@ void draw_modals(App& app) {
   if (!state.autosave_offer.empty() && !ImGui::IsPopupOpen("Restore autosave?")) ImGui::OpenPopup("Restore autosave?");
   if (ImGui::BeginPopupModal("Restore autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("An autosave newer than the saved annotation exists:\n%s", state.autosave_offer.c_str());
-    if (ImGui::Button("Restore")) {
+    const bool restore = ImGui::Button("Restore");
+    app.layout.item("modal.restore");  // where the GUI tests click
+    if (restore) {
       app.restore_autosave();
       ImGui::CloseCurrentPopup();
     }

@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "mien/error.h"
+#include "mien/json_reader.h"
 #include "mien/paths.h"
 #include "mien/point_checks.h"
+#include "gui/state_folder.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -45,19 +47,14 @@ FileKind classify_file(const fs::path& path) {
   if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return FileKind::photo;
   if (ext == ".pts" || ext == ".tem") return FileKind::point_file;
   if (ext != ".json") return FileKind::unknown;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = read_json_file(path, kLargeJsonLimits);
   const std::string format = j.is_object() && j.contains("format") && j["format"].is_string()
                                  ? j["format"].get<std::string>() : "";
   if (format == "mien-annotation") return FileKind::annotation;
   if (format == "mien-trainingset") return FileKind::training_set;
   if (format == "mien-model") return FileKind::model;
-  throw FileError(path.string(), "unknown \"format\" '" + format +
-                                     "' (expected mien-annotation, mien-trainingset or mien-model)");
+  throw FileError(path.string(), "unknown \"format\" " + quote_for_message(format) +
+                                     " (expected mien-annotation, mien-trainingset or mien-model)");
 }
 
 fs::path annotation_path_for(const fs::path& photo) {
@@ -85,12 +82,16 @@ LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) 
   const fs::path photo = absolute_normal(photo_in);
   out.doc.image_path = photo;
   out.doc.image = load_image(photo);
-  out.doc.annotation_path = annotation_path_for(photo);
+  // In a read-only folder the annotation is kept in the state folder; one found there
+  // is the newer work, one beside the photo is read when there is none.
+  const fs::path beside = annotation_path_for(photo);
+  out.doc.annotation_path = is_bundled(beside) ? beside : writable_place_for(beside);
   std::error_code ec;
-  if (fs::exists(out.doc.annotation_path, ec)) {
-    Annotation a = read_annotation(out.doc.annotation_path, schema);
-    check_point_count(a.points, schema, out.doc.annotation_path);
-    check_points_fit(a.points, out.doc.image, out.doc.annotation_path.string());
+  const fs::path read_from = fs::exists(out.doc.annotation_path, ec) ? out.doc.annotation_path : beside;
+  if (fs::exists(read_from, ec)) {
+    Annotation a = read_annotation(read_from, schema);
+    check_point_count(a.points, schema, read_from);
+    check_points_fit(a.points, out.doc.image, read_from.string());
     out.points = a.points;
   }
   out.doc.saved_points = out.points;
@@ -100,11 +101,15 @@ LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) 
 }
 
 LoadedFace load_face_from_annotation(const fs::path& annotation_in, const Schema& schema) {
-  const fs::path annotation = absolute_normal(annotation_in);
-  Annotation a = read_annotation(annotation, schema);
-  check_point_count(a.points, schema, annotation);
-  if (a.image.empty()) throw FileError(annotation.string(), "names no \"image\" to annotate");
-  const fs::path photo = a.image.is_absolute() ? a.image : annotation.parent_path() / a.image;
+  const fs::path given = absolute_normal(annotation_in);
+  // In a read-only folder saves go to the state folder (and a copy found there wins).
+  const fs::path annotation = is_bundled(given) ? given : writable_place_for(given);
+  std::error_code exists_ec;
+  const fs::path read_from = fs::exists(annotation, exists_ec) ? annotation : given;
+  Annotation a = read_annotation(read_from, schema);
+  check_point_count(a.points, schema, read_from);
+  if (a.image.empty()) throw FileError(read_from.string(), "names no \"image\" to annotate");
+  const fs::path photo = a.image.is_absolute() ? a.image : read_from.parent_path() / a.image;
   LoadedFace out;
   out.doc.image_path = photo.lexically_normal();
   out.doc.image = load_image(out.doc.image_path);

@@ -214,7 +214,7 @@ outputs_never_hurt_inputs)
   [ -L "$work/mine-link.png" ] || fail "the symlink output was replaced by a plain file"
   [ "$(stat -c %a "$work/mine.png")" = 600 ] || fail "a 0600 output became $(stat -c %a "$work/mine.png")"
   # A killed writer's temporary is removed by the next write to the folder.
-  sleep 30 & dead=$!; kill $dead; wait $dead 2>/dev/null
+  dead=$(sh -c 'echo $$')  # a PID that has exited
   echo partial > "$work/.o.png.tmp-$dead-0"
   expect 0 "$MIEN" synth -o "$work/o.png"
   [ ! -e "$work/.o.png.tmp-$dead-0" ] || fail "the stale temporary of a dead writer was kept"

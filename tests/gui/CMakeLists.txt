@@ -10,6 +10,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME "gui: teach_steps" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_teach_steps.py)
   set_tests_properties("gui: teach_steps" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 400 RESOURCE_LOCK xvfb
     ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
+  add_test(NAME "gui: kill_restore" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_kill_restore.py)
+  set_tests_properties("gui: kill_restore" PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK xvfb
+    ENVIRONMENT "MIEN=$<TARGET_FILE:mien>;MIEN_ASSETS=${MIEN_ASSET_DIR};MIEN_SHADERS=${MIEN_SHADER_DIR}")
 endif()
 
 add_test(NAME "gui: auto_place" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_auto_place.sh)
