@@ -3,7 +3,7 @@
 # executions per parser. Builds them first (clang, -DMIEN_FUZZ=ON) unless told not to.
 #   scripts/fuzz.sh [SECONDS_PER_PARSER] [PARSER...]     default 10 s, every parser
 #   MIEN_FUZZ_BUILD=dir   build directory (default build-fuzz)
-#   MIEN_FUZZ_RUNS=N      stop each parser after N executions instead of a time
+#   MIEN_FUZZ_RUNS=N      stop each parser after N executions (or SECONDS, whichever first)
 #   MIEN_FUZZ_JOBS=N      parsers run side by side (default 1)
 # New interesting inputs go to a scratch corpus, never into the repository's seeds.
 # A crash leaves its input in $build/fuzz-artifacts/<parser>/ and the script fails:
@@ -29,7 +29,7 @@ run_one() {
   local parser=$1 scratch="$build/fuzz-corpus/$1" artifacts="$build/fuzz-artifacts/$1/"
   mkdir -p "$scratch" "$artifacts"
   local limit=(-max_total_time="$seconds")
-  [ -n "${MIEN_FUZZ_RUNS:-}" ] && limit=(-runs="$MIEN_FUZZ_RUNS")
+  [ -n "${MIEN_FUZZ_RUNS:-}" ] && limit+=(-runs="$MIEN_FUZZ_RUNS")  # whichever comes first
   local log="$build/fuzz-$parser.log"
   if MIEN_ASSETS="$PWD/assets" ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/fuzz_$parser" "$scratch" \
        "tests/fuzz/corpus/$parser" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
