@@ -9,17 +9,16 @@
 //   quantile groups; the strongest group's mean displacement is happy = 1.0, the next
 //   0.9, ... the weakest 0.6 (measured_happy_degrees in evaluation.h, shared with
 //   `mien eval`, so both use the same degrees).
-// sad, angry, fear, surprised, disgusted (authored): sums of Action Unit point motions
-//   after Ekman & Friesen, written below as per-point motions in units of U, where
-//   U = the measured mouth-corner motion of the degree-1.0 smile (AU12's strength),
-//   so an authored full-strength expression moves about as much as the strongest
-//   real smiles. Degrees scale the prototype by the measured smile's own degree curve:
-//   c(d) = strength(happy degree d) / strength(happy degree 1.0).
+// sad, angry, fear, surprised, disgusted (authored): at degree 1.0 the APEX of the posed
+//   expression, a sum of Action Unit point motions after Ekman & Friesen written below
+//   in base units. Degrees scale the prototype by the measured smile's own degree
+//   curve: c(d) = strength(happy degree d) / strength(happy degree 1.0).
 // Normalized coordinates: x along the eye line towards image-right, y UP along the
 // face, units of base (the inner-eye-corner distance). Points 12 and 14 define the
 // frame and never move.
 // Numbers only: no image of anyone is read or written.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -38,10 +37,10 @@ namespace {
 
 using mien::EmotionVector;
 
-/// One point's motion in an Action Unit, in units of U: `up` along the face (+ = raise),
-/// `in` towards the face's vertical midline (+ = inward; mirrored for the other side).
-/// Points are named for the image-left (".L") side or the midline; the ".R" partner
-/// gets the mirrored motion.
+/// One point's motion in an Action Unit at its apex, in base units (the inner eye
+/// corner distance): `up` along the face (+ = raise), `in` towards the face's vertical
+/// midline (+ = inward; mirrored for the other side). Points are named for the
+/// image-left (".L") side or the midline; the ".R" partner gets the mirrored motion.
 struct PointMotion {
   const char* point;
   double up;
@@ -54,46 +53,64 @@ struct ActionUnit {
   std::vector<PointMotion> motions;
 };
 
-// The per-AU point motions (units of U). Magnitudes are our reading of Ekman &
-// Friesen's descriptions ("Unmasking the Face", 1975; FACS), proportioned to each
-// other: a brow raise moves the brow about as far as a smile moves a mouth corner,
-// a jaw drop moves the lower lip further than anything else.
+// The per-AU point motions at the apex of a posed expression, in base units (1 base is
+// about 32 mm on an adult face, so 0.1 base ~ 3 mm). Directions are Ekman & Friesen's
+// ("Unmasking the Face", 1975; FACS 2002); magnitudes are what the apex of a posed
+// expression moves these landmarks (dlib-style FCP30) in photo sets such as the London
+// smiles (whose strongest quintile moves the mouth corners 0.32 base) and the posed
+// databases' apex frames:
+// - AU1+2: a full brow raise lifts the brows 8-10 mm (~0.3 base), most in the middle
+//   of the arch; AU5 shows the sclera above the iris, the upper lid rises 2-3 mm (0.09).
+// - AU4: the inner brows come down ~6-7 mm and together ~3-4 mm each (0.22, 0.12),
+//   the outer ends hardly move.
+// - AU26: a jaw dropped for surprise parts the lips ~18 mm: the lower lip goes down
+//   0.55 base with the jaw, the mouth corners follow by ~40% and come inward (the
+//   mouth becomes an upright oval).
+// - AU10: the upper lip rises ~5 mm (0.15), AU15 pulls the corners down ~4 mm (0.13),
+//   AU17 pushes the lower lip up ~3 mm (0.09) and the closed lips with it (the inner
+//   lower lip never rises past the inner upper one: lips do not pass through each other), AU20 pulls the corners out ~5 mm (0.15),
+//   AU23/24 thins the red of the lips by about half (0.07 from above, 0.11 from below).
 const std::vector<ActionUnit>& action_units() {
   static const std::vector<ActionUnit> aus = {
       {1, "inner brow raiser",
-       {{"brow.L.inner", 0.80, 0.05}, {"brow.L.inner_mid", 0.60, 0.0}, {"brow.L.mid", 0.25, 0.0},
-        {"brow.L.outer_mid", 0.10, 0.0}}},
+       {{"brow.L.inner", 0.26, 0.02}, {"brow.L.inner_mid", 0.22, 0.0}, {"brow.L.mid", 0.12, 0.0},
+        {"brow.L.outer_mid", 0.05, 0.0}}},
       {2, "outer brow raiser",
-       {{"brow.L.outer", 0.80, 0.0}, {"brow.L.outer_mid", 0.70, 0.0}, {"brow.L.mid", 0.45, 0.0},
-        {"brow.L.inner_mid", 0.15, 0.0}}},
+       {{"brow.L.outer", 0.22, 0.0}, {"brow.L.outer_mid", 0.24, 0.0}, {"brow.L.mid", 0.20, 0.0},
+        {"brow.L.inner_mid", 0.06, 0.0}}},
       {4, "brow lowerer",
-       {{"brow.L.inner", -0.50, 0.25}, {"brow.L.inner_mid", -0.45, 0.15}, {"brow.L.mid", -0.30, 0.05},
-        {"brow.L.outer_mid", -0.15, 0.0}, {"brow.L.outer", -0.05, 0.0}}},
-      {5, "upper lid raiser", {{"eye.L.top", 0.35, 0.0}}},
-      {7, "lid tightener", {{"eye.L.bottom", 0.25, 0.0}, {"eye.L.top", -0.10, 0.0}}},
+       {{"brow.L.inner", -0.22, 0.12}, {"brow.L.inner_mid", -0.18, 0.08}, {"brow.L.mid", -0.11, 0.03},
+        {"brow.L.outer_mid", -0.05, 0.0}, {"brow.L.outer", -0.02, 0.0}}},
+      {5, "upper lid raiser", {{"eye.L.top", 0.09, 0.0}}},
+      {7, "lid tightener", {{"eye.L.bottom", 0.06, 0.0}, {"eye.L.top", -0.02, 0.0}}},
       {9, "nose wrinkler",
-       {{"brow.L.inner", -0.35, 0.15}, {"brow.L.inner_mid", -0.25, 0.05}, {"eye.L.bottom", 0.15, 0.0},
-        {"lip.upper.L", 0.30, 0.0}, {"lip.upper.mid", 0.30, 0.0}, {"lip.inner.upper", 0.25, 0.0},
-        {"mouth.L.corner", 0.10, 0.0}}},
+       {{"brow.L.inner", -0.10, 0.04}, {"brow.L.inner_mid", -0.07, 0.02}, {"brow.L.mid", -0.03, 0.0},
+        {"eye.L.bottom", 0.05, 0.0}, {"eye.L.top", -0.03, 0.0}, {"lip.upper.L", 0.05, 0.0},
+        {"lip.upper.mid", 0.04, 0.0}, {"lip.inner.upper", 0.04, 0.0}}},
+      {10, "upper lip raiser",
+       {{"lip.upper.L", 0.15, 0.0}, {"lip.upper.mid", 0.12, 0.0}, {"lip.inner.upper", 0.08, 0.0},
+        {"lip.inner.L", 0.04, 0.0}, {"mouth.L.corner", 0.03, 0.0}}},
       {15, "lip corner depressor",
-       {{"mouth.L.corner", -0.60, -0.10}, {"lip.inner.L", -0.30, -0.05}, {"lip.lower.L", -0.10, 0.0},
-        {"lip.upper.L", -0.05, 0.0}}},
-      {16, "lower lip depressor",
-       {{"lip.lower.L", -0.40, -0.05}, {"lip.lower.mid", -0.45, 0.0}, {"lip.inner.lower", -0.35, 0.0}}},
+       {{"mouth.L.corner", -0.13, -0.02}, {"lip.inner.L", -0.08, -0.01}, {"lip.lower.L", -0.02, 0.0}}},
+      {17, "chin raiser",
+       {{"lip.lower.L", 0.07, 0.0}, {"lip.lower.mid", 0.09, 0.0}, {"lip.inner.lower", 0.05, 0.0},
+        {"lip.inner.upper", 0.05, 0.0}, {"mouth.L.corner", 0.01, 0.0}}},
       {20, "lip stretcher",
-       {{"mouth.L.corner", -0.10, -0.60}, {"lip.inner.L", -0.05, -0.40}, {"lip.upper.L", 0.0, -0.20},
-        {"lip.lower.L", 0.0, -0.20}}},
-      {23, "lip tightener",
-       {{"mouth.L.corner", 0.0, 0.30}, {"lip.inner.L", 0.0, 0.20}, {"lip.upper.L", -0.05, 0.10},
-        {"lip.lower.L", 0.05, 0.10}, {"lip.upper.mid", -0.05, 0.0}, {"lip.lower.mid", 0.05, 0.0}}},
+       {{"mouth.L.corner", -0.05, -0.15}, {"lip.inner.L", -0.03, -0.12}, {"lip.upper.L", 0.0, -0.04},
+        {"lip.lower.L", 0.0, -0.04}}},
+      {23, "lip tightener (with AU24, presser)",
+       {{"mouth.L.corner", -0.01, 0.05}, {"lip.inner.L", 0.0, 0.04}, {"lip.upper.L", -0.07, 0.02},
+        {"lip.upper.mid", -0.07, 0.0}, {"lip.lower.L", 0.10, 0.02}, {"lip.lower.mid", 0.11, 0.0}}},
       {26, "jaw drop",
-       {{"lip.lower.L", -1.40, 0.0}, {"lip.lower.mid", -1.50, 0.0}, {"lip.inner.lower", -1.40, 0.0},
-        {"lip.inner.L", -0.50, 0.05}, {"mouth.L.corner", -0.40, 0.10}}},
+       {{"lip.lower.L", -0.52, 0.03}, {"lip.lower.mid", -0.55, 0.0}, {"lip.inner.lower", -0.53, 0.0},
+        {"lip.inner.L", -0.24, 0.06}, {"mouth.L.corner", -0.22, 0.07}, {"lip.upper.mid", 0.02, 0.0},
+        {"lip.inner.upper", 0.02, 0.0}}},
+      {41, "lid droop", {{"eye.L.top", -0.04, 0.0}}},
   };
   return aus;
 }
 
-/// An authored emotion: AU numbers with FACS-style intensities (1 = the table above).
+/// An authored emotion: AU numbers with intensities (1 = the apex motions above).
 struct AuthoredEmotion {
   int index;  // in mien's emotion order
   std::vector<std::pair<int, double>> units;
@@ -101,16 +118,21 @@ struct AuthoredEmotion {
 };
 
 const std::vector<AuthoredEmotion>& authored_emotions() {
-  // Ekman & Friesen's prototypes. Where two units pull one point in opposite directions
-  // (AU1 up, AU4 down on the inner brow) the weaker intensity keeps the expression's
-  // signature: sad's inner brows still rise, fear's brows rise and draw together.
+  // Ekman & Friesen's prototypes at their apex. Where two units pull one point in
+  // opposite directions (AU1 up, AU4 down on the inner brow) the intensities keep the
+  // expression's signature: sad's inner brows still rise and draw together (oblique
+  // brows), fear's brows rise, flatten and draw together. Angry and disgusted differ
+  // where Ekman & Friesen tell them apart: angry lowers the brows hard and presses
+  // the lips thin under glaring eyes; disgusted raises the upper lip, lifts the lower
+  // lids (narrowing the eyes from below) and turns the corners down, with the brows
+  // only a little lower.
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 1.0}, {4, 0.5}, {15, 1.0}}, "sad = AU1 + 0.5 AU4 + AU15"},
+      {1, {{1, 0.8}, {4, 0.45}, {15, 1.0}, {17, 0.6}, {41, 1.0}}, "sad = 0.8 AU1 + 0.45 AU4 + AU15 + 0.6 AU17 + AU41"},
       {2, {{4, 1.0}, {5, 0.6}, {7, 1.0}, {23, 1.0}}, "angry = AU4 + 0.6 AU5 + AU7 + AU23"},
-      {3, {{1, 1.0}, {2, 0.6}, {4, 0.5}, {5, 1.0}, {7, 0.5}, {20, 1.0}, {26, 0.6}},
-       "fear = AU1 + 0.6 AU2 + 0.5 AU4 + AU5 + 0.5 AU7 + AU20 + 0.6 AU26"},
+      {3, {{1, 1.0}, {2, 0.5}, {4, 0.55}, {5, 1.2}, {20, 1.0}, {26, 0.55}},
+       "fear = AU1 + 0.5 AU2 + 0.55 AU4 + 1.2 AU5 + AU20 + 0.55 AU26"},
       {4, {{1, 1.0}, {2, 1.0}, {5, 1.0}, {26, 1.0}}, "surprised = AU1 + AU2 + AU5 + AU26"},
-      {5, {{9, 1.0}, {15, 0.6}, {16, 0.6}}, "disgusted = AU9 + 0.6 AU15 + 0.6 AU16"},
+      {5, {{9, 1.0}, {10, 1.0}, {15, 0.8}, {17, 1.0}}, "disgusted = AU9 + AU10 + 0.8 AU15 + AU17"},
   };
   return e;
 }
@@ -130,7 +152,7 @@ double inward_sign(const std::string& name) {
   return 0.0;
 }
 
-/// Prototype displacement (2N values, units of U) of an AU combination.
+/// Prototype displacement (2N values, base units) of an AU combination at its apex.
 std::vector<double> prototype(const AuthoredEmotion& emotion, const mien::Schema& schema) {
   std::vector<double> d(2 * schema.size(), 0.0);
   for (const auto& [number, intensity] : emotion.units) {
@@ -176,7 +198,7 @@ int main(int argc, char** argv) {
 
     std::vector<double> strength;  // of each degree's mean displacement, 1.0 first
     for (const auto& s : happy) strength.push_back(mien::smile_strength(s.displacement, schema));
-    const double unit = strength.front();
+    const double top = strength.front();
     std::vector<double> all_strengths;
     for (const auto& s : smiles) all_strengths.push_back(mien::smile_strength(s, schema));
 
@@ -185,11 +207,11 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof buf,
                   "mien's default training set: the paper's 30 samples (6 emotions x degrees 1.0, 0.9, 0.8, "
                   "0.7, 0.6) as normalized FCP30 displacements (x along the eye line, y up, units of base). "
-                  "happy: MEASURED from %zu real smiles; sad, angry, fear, surprised, disgusted: AUTHORED from "
-                  "Ekman & Friesen's Action Units, calibrated so that U = %.4f base (the degree-1.0 smile's "
-                  "mouth-corner motion). Made by tools/make_default_trainingset.cpp; see "
+                  "happy: MEASURED from %zu real smiles (degree 1.0 moves the mouth corners %.4f base); sad, angry, "
+                  "fear, surprised, disgusted: AUTHORED from Ekman & Friesen's Action Units, degree 1.0 = the "
+                  "apex of the posed expression, in base units. Made by tools/make_default_trainingset.cpp; see "
                   "assets/training/README.md.",
-                  smiles.size(), unit);
+                  smiles.size(), top);
     set.description = buf;
     set.provenance =
         "happy samples: figures derived from the Face Research Lab London Set by Lisa DeBruine and Benedict "
@@ -214,17 +236,17 @@ int main(int argc, char** argv) {
       const std::vector<double> proto = prototype(e, schema);
       for (std::size_t k = 0; k < happy.size(); ++k) {
         const double degree = happy[k].emotion[0];
-        const double curve = strength[k] / unit;
+        const double curve = strength[k] / top;
         mien::DerivedSample d;
         d.emotion = EmotionVector{};
         d.emotion[static_cast<std::size_t>(e.index)] = degree;
         d.displacement.resize(proto.size());
-        for (std::size_t c = 0; c < proto.size(); ++c) d.displacement[c] = proto[c] * unit * curve;
+        for (std::size_t c = 0; c < proto.size(); ++c) d.displacement[c] = proto[c] * curve;
         d.origin = "authored";
         std::snprintf(buf, sizeof buf,
-                      "%s (Ekman & Friesen), per-point AU motions x U = %.4f base, degree %.1f scaled by the "
-                      "measured smile degree curve c(%.1f) = %.4f",
-                      e.formula, unit, degree, degree, curve);
+                      "%s (Ekman & Friesen), apex AU motions in base units, degree %.1f scaled by the measured "
+                      "smile degree curve c(%.1f) = %.4f",
+                      e.formula, degree, degree, curve);
         d.note = buf;
         set.samples.push_back(std::move(d));
       }
@@ -233,12 +255,21 @@ int main(int argc, char** argv) {
 
     std::printf("wrote %s: %zu samples (%zu measured from %zu London smiles, %zu authored)\n", out.string().c_str(),
                 set.samples.size(), happy.size(), smiles.size(), set.samples.size() - happy.size());
-    std::printf("smile strength over subjects: min %.4f median %.4f max %.4f base; U = %.4f base\n",
+    std::printf("smile strength over subjects: min %.4f median %.4f max %.4f base; degree 1.0: %.4f base\n",
                 mien::quantile(all_strengths, 0.0), mien::quantile(all_strengths, 0.5),
-                mien::quantile(all_strengths, 1.0), unit);
+                mien::quantile(all_strengths, 1.0), top);
     std::printf("degree curve c(d) = strength(d) / strength(1.0):");
     for (std::size_t k = 0; k < happy.size(); ++k)
-      std::printf(" c(%.1f)=%.4f", happy[k].emotion[0], strength[k] / unit);
+      std::printf(" c(%.1f)=%.4f", happy[k].emotion[0], strength[k] / top);
+    std::printf("\n");
+
+    std::printf("largest point motion at degree 1.0 (base):");
+    for (std::size_t e = 0; e < mien::kEmotionCount; ++e) {
+      const auto& d = set.samples[5 * e].displacement;
+      double m = 0.0;
+      for (std::size_t i = 0; i + 1 < d.size(); i += 2) m = std::max(m, std::hypot(d[i], d[i + 1]));
+      std::printf(" %s %.3f", std::string(mien::kEmotionNames[e]).c_str(), m);
+    }
     std::printf("\n");
 
     if (argc == 5) {

@@ -98,6 +98,11 @@ void draw_menu_bar(App& app) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
+    // About: the bundled faces' credit (CC BY 4.0 asks for it wherever they are shown).
+    ImGui::TextUnformatted("About mien: facial expression synthesis by RBF networks and image warping.");
+    ImGui::TextUnformatted("Bundled faces: Face Research Lab London Set, L. DeBruine & B. Jones (2017), CC BY 4.0,");
+    ImGui::TextUnformatted("  doi:10.6084/m9.figshare.5047666.v5 (assets/faces/ATTRIBUTION.md); astronaut: NASA, public domain.");
+    ImGui::Separator();
     ImGui::TextUnformatted("Commands (for --exec and key bindings):");
     for (const auto& [name, c] : app.commands.all())
       ImGui::Text("%-28s %-22s %s", name.c_str(), c.shortcut_text().c_str(), c.label.c_str());

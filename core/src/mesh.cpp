@@ -107,6 +107,29 @@ Mesh build_point_mesh(const Shape& points, int image_width, int image_height) {
   return mesh;
 }
 
+Shape mesh_landmarks(const Shape& landmarks) {
+  const Schema& schema = Schema::fcp30();
+  if (landmarks.size() != schema.size()) return landmarks;
+  const Vec2 left = landmarks[static_cast<std::size_t>(schema.frame_left())];
+  const Vec2 right = landmarks[static_cast<std::size_t>(schema.frame_right())];
+  const double base = std::hypot(right.x - left.x, right.y - left.y);
+  if (!(base > 0.0)) return landmarks;
+  const Vec2 down{-(right.y - left.y) / base, (right.x - left.x) / base};  // the face's down, pixels
+  const auto upper = static_cast<std::size_t>(schema.index_of("lip.inner.upper"));
+  const auto lower = static_cast<std::size_t>(schema.index_of("lip.inner.lower"));
+  Shape out = landmarks;
+  if (glm::dot(landmarks[lower] - landmarks[upper], down) < kTouchingLips * base) out[lower] = landmarks[upper];
+  return out;
+}
+
+std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& neutral, const Shape& landmarks) {
+  assert(landmarks.size() == mesh.landmark_count && neutral.size() == mesh.landmark_count);
+  std::vector<Vec2> out = mesh.vertices;
+  for (std::size_t i = 0; i < landmarks.size(); ++i)
+    if (landmarks[i] != neutral[i]) out[i] = landmarks[i] + (mesh.vertices[i] - neutral[i]);
+  return out;
+}
+
 std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks) {
   MIEN_ASSERT_EQ(landmarks.size(), mesh.landmark_count, "moved_vertices: one point per landmark of the mesh");
   std::vector<Vec2> out = mesh.vertices;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mien/error.h"
+#include "mien/fold_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
 
@@ -29,9 +30,10 @@ FaceRig build_face_rig(const Shape& neutral, int width, int height, const Synthe
   rig.width = width;
   rig.height = height;
   rig.options = options;
+  rig.fcp_mesh = build_face_mesh(mesh_landmarks(neutral), width, height);
   switch (options.warp) {
     case WarpMode::triangles:
-      rig.mesh = build_face_mesh(neutral, width, height);
+      rig.mesh = rig.fcp_mesh;
       break;
     case WarpMode::smooth:
       throw DataError("the smooth warp is not available in this build yet: use --warp triangles");
@@ -45,7 +47,7 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
                     std::to_string(rig.neutral.size()));
   SynthesizedFace face;
   face.points = points;
-  face.moved = moved_vertices(rig.mesh, points);
+  face.moved = moved_vertices(rig.mesh, rig.neutral, points);
   face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
   for (std::size_t i = 0; i < points.size(); ++i)
     face.largest_move_px = std::max(face.largest_move_px, glm::distance(points[i], rig.neutral[i]));
@@ -53,7 +55,9 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 }
 
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
-  return deform_face(rig, model.synthesize(rig.neutral, emotion));
+  const Shape points = model.synthesize(rig.neutral, emotion);
+  // Lips that would pass through each other on this face are held where they touch.
+  return deform_face(rig, limit_folds(rig.fcp_mesh, rig.neutral, points));
 }
 
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {

@@ -7,8 +7,10 @@ set -u
 case_name=$1
 work=$(mktemp -d "${TMPDIR:-/tmp}/mien-cli-$case_name.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-face="$MIEN_ASSETS/faces/astronaut.png"
-fcp="$MIEN_ASSETS/faces/astronaut.fcp.json"
+# The bundled default face (mien/defaults.h): a 675x675 London photo.
+face="$MIEN_ASSETS/faces/london_011.jpg"
+fcp="$MIEN_ASSETS/faces/london_011.fcp.json"
+size=675
 
 fail() { echo "FAIL: $*"; exit 1; }
 skip() { echo "SKIPPED: $*"; exit 77; }
@@ -34,7 +36,7 @@ usage_errors)
   expect 2 "$MIEN" synth --emotion joy=1 -o "$work/x.png"; contains "unknown emotion 'joy'"
   expect 2 "$MIEN" synth --emotion happy=abc -o "$work/x.png"; contains "expected a number"
   expect 2 "$MIEN" synth --backend vulkan -o "$work/x.png"; contains "'cpu' or 'gl'"
-  expect 2 "$MIEN" synth --emotion happy=1e10 -o "$work/x.png"; contains "outside [-1, 2]"
+  expect 2 "$MIEN" synth --emotion happy=1e10 -o "$work/x.png"; contains "outside [0, 1]"
   expect 2 "$MIEN" synth --emotion happy=1,happy=0.5 -o "$work/x.png"; contains "given twice"
   expect 2 "$MIEN" synth --emotion happy=0x1 -o "$work/x.png"; contains "expected a number"
   expect 2 "$MIEN" synth --emotion happy=1, -o "$work/x.png"; contains "empty entry"
@@ -56,7 +58,8 @@ happy_moves_mouth)
   # The mouth region changes visibly ...
   expect 0 "$IMGDIFF" "$face" "$work/happy.png" --around "$fcp" --points 18-29 --pad 4 --min-mean-diff 2; echo "$out"
   # ... the image corners do not change at all (the mesh anchors hold them).
-  for r in 0,0,40,40 472,0,512,40 0,472,40,512 472,472,512,512; do
+  e=$((size - 40))
+  for r in 0,0,40,40 $e,0,$size,40 0,$e,40,$size $e,$e,$size,$size; do
     expect 0 "$IMGDIFF" "$face" "$work/happy.png" --region $r --max-diff 0
   done
   # The mouth corners (FCP 18 and 22: lines 22 and 26 of a .pts) went up, i.e. their

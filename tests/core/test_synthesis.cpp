@@ -13,12 +13,12 @@ using namespace mien;
 TEST_CASE("synthesis: deform_face is the paper's mesh with the given points moved") {
   const Shape neutral = test::neutral_face(400, 400);
   const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true});
-  const Mesh mesh = build_face_mesh(neutral, 400, 400);
+  const Mesh mesh = build_face_mesh(mesh_landmarks(neutral), 400, 400);  // its touching lips as one
   REQUIRE(rig.mesh.triangles == mesh.triangles);
   Shape moved_points = neutral;
   moved_points[24].y += 7.0;  // the lower lip drops 7 px
   const SynthesizedFace face = deform_face(rig, moved_points);
-  CHECK(face.moved == moved_vertices(mesh, moved_points));
+  CHECK(face.moved == moved_vertices(mesh, neutral, moved_points));
   CHECK(face.largest_move_px == doctest::Approx(7.0));
   CHECK(face.foldovers.empty());
   CHECK_THROWS_AS(deform_face(rig, Shape(29)), DataError);

@@ -4,9 +4,11 @@
 
 namespace mien {
 
-/// The default neutral face photo and its 30 FCPs.
-inline constexpr const char* kDefaultFace = "faces/astronaut.png";
-inline constexpr const char* kDefaultFacePoints = "faces/astronaut.fcp.json";
+/// The default neutral face photo and its 30 FCPs: a neutral, closed-mouth front photo
+/// of the Face Research Lab London Set (CC BY 4.0, faces/ATTRIBUTION.md). The other
+/// bundled faces (three more London faces, the astronaut) are extras.
+inline constexpr const char* kDefaultFace = "faces/london_011.jpg";
+inline constexpr const char* kDefaultFacePoints = "faces/london_011.fcp.json";
 /// The default expression model and the training set it was made from.
 inline constexpr const char* kDefaultModel = "models/additive.json";
 inline constexpr const char* kDefaultTrainingSet = "training/default.json";

@@ -9,14 +9,19 @@
 
 namespace mien {
 
-/// The range every front end offers for each slider. The models are trained on [0, 1]
-/// (0 = neutral, 1 = the expression's apex); past 1 they extrapolate, and the range
-/// ends where the synthesized faces stop being plausible (see docs/evaluation.md).
+/// The range every front end offers for each slider: 0 = neutral, 1 = the apex of the
+/// posed expression (the strongest London smiles; the authored emotions' Action Unit
+/// apex). The models are trained on [0, 1] and this is where they interpolate; past 1
+/// (or below 0) they extrapolate: the paper's RBN1 moves an FCP by 3.5 base at
+/// happy = 1.2 and 45 base at 1.5, the additive model continues linearly and folds the
+/// mouth of most London faces by 1.5, and "minus surprised" is no expression at all.
+/// Inside the range every bundled model stays plausible on every London face (the
+/// fold limiter, fold_limit.h, included); tests/core/test_plausible_range.cpp checks it.
 struct EmotionRange {
   double min;
   double max;
 };
-inline constexpr EmotionRange kEmotionRange{-1.0, 2.0};
+inline constexpr EmotionRange kEmotionRange{0.0, 1.0};
 
 /// The range a training label may take: kEmotionRange from the neutral face upwards.
 /// A label says how much of an expression a photo shows, so it starts at 0; the

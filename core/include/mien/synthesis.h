@@ -59,6 +59,10 @@ struct FaceRig {
   int height = 0;
   SynthesisOptions options;
   Mesh mesh;               ///< the warp mesh, vertices at their neutral positions
+  /// The paper's mesh over the FCPs (build_face_mesh on mesh_landmarks(neutral)): the
+  /// triangle mode's warp mesh, and in every mode what synthesize_face keeps from
+  /// folding (fold_limit.h).
+  Mesh fcp_mesh;
   /// Smooth mode only: the field that moves the dense mesh with the FCPs.
   std::shared_ptr<const SmoothWarpRig> smooth;
 };
@@ -75,7 +79,8 @@ struct SynthesizedFace {
   double largest_move_px = 0;   ///< largest FCP move from the neutral, pixels
 };
 
-/// The model's expression for `emotion` on the rig's face (eqs. 5-8, then the mesh).
+/// The model's expression for `emotion` on the rig's face (eqs. 5-8, then the mesh),
+/// its FCPs limited so that no triangle of rig.fcp_mesh folds (limit_folds).
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion);
 
 /// The same for FCPs given directly (pixels, the rig's schema order), e.g. a real

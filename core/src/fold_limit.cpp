@@ -1,0 +1,97 @@
+// The fold limiter (fold_limit.h): each schema group's motion scaled down by bisection
+// until the face mesh keeps every triangle turned the right way.
+
+#include "mien/fold_limit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mien/schema.h"
+
+namespace mien {
+namespace {
+
+/// Rounding room for triangles flat in the neutral: the two touching lips are moved by
+/// displacements computed separately, so "still touching" can come out a hair negative.
+double flat_tolerance(const Mesh& mesh) {
+  double extent = 1.0;
+  for (const Vec2& v : mesh.vertices) extent = std::max({extent, std::abs(v.x), std::abs(v.y)});
+  return 1e-9 * extent * extent;
+}
+
+bool keeps(const Mesh& mesh, const std::vector<Triangle>& triangles, const std::vector<Vec2>& moved,
+           double tolerance) {
+  for (const Triangle& t : triangles) {
+    const double before = signed_area(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    const double after = signed_area(moved[t[0]], moved[t[1]], moved[t[2]]);
+    if (before == 0.0) {
+      if (after < -tolerance) return false;
+    } else if (after * (before > 0 ? 1.0 : -1.0) < kKeptArea * std::abs(before)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// neutral + s * (target - neutral) for the points in `group`, the rest from `points`.
+Shape scaled(const Shape& points, const Shape& neutral, const Shape& target, const std::vector<int>& group, double s) {
+  Shape out = points;
+  for (int i : group) {
+    const auto k = static_cast<std::size_t>(i);
+    out[k] = s == 1.0 ? target[k] : neutral[k] + s * (target[k] - neutral[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool keeps_triangles(const Mesh& mesh, const Shape& neutral, const Shape& points) {
+  return keeps(mesh, mesh.triangles, moved_vertices(mesh, neutral, points), flat_tolerance(mesh));
+}
+
+Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized) {
+  const Schema& schema = Schema::fcp30();
+  if (synthesized.size() != schema.size() || neutral.size() != schema.size() ||
+      mesh.landmark_count != schema.size())
+    return synthesized;
+  const double tolerance = flat_tolerance(mesh);
+  auto ok = [&](const std::vector<Triangle>& triangles, const Shape& p) {
+    return keeps(mesh, triangles, moved_vertices(mesh, neutral, p), tolerance);
+  };
+  if (ok(mesh.triangles, synthesized)) return synthesized;
+  // Largest s in [0, 1] for one group, judged on the triangles that touch it, the other
+  // points as they are in `out` (bisection: s = 0 is the neutral, which keeps them all
+  // unless another group's motion breaks them).
+  Shape out = synthesized;
+  auto limit = [&](const std::vector<int>& group) {
+    std::vector<Triangle> touching;
+    for (const Triangle& t : mesh.triangles)
+      for (int v : t)
+        if (std::find(group.begin(), group.end(), v) != group.end()) {
+          touching.push_back(t);
+          break;
+        }
+    const Shape current = out;
+    if (ok(touching, scaled(current, neutral, synthesized, group, 1.0))) return;
+    double lo = 0.0, hi = 1.0;
+    while (hi - lo > 1e-4) {
+      const double mid = 0.5 * (lo + hi);
+      (ok(touching, scaled(current, neutral, synthesized, group, mid)) ? lo : hi) = mid;
+    }
+    out = scaled(current, neutral, synthesized, group, lo);
+  };
+  // Group by group, from the mouth (where faces differ most) to the brows; a triangle
+  // shared by two groups is judged again with the second; if a fold is left over after
+  // all three, the whole motion is limited at once.
+  for (const char* name : {"mouth", "eyes", "brows"}) limit(schema.group(name));
+  if (ok(mesh.triangles, out)) return out;
+  std::vector<int> all(schema.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  out = synthesized;
+  limit(all);
+  return out;
+}
+
+}  // namespace mien
