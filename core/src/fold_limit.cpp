@@ -48,7 +48,7 @@ Shape scaled(const Shape& points, const Shape& neutral, const Shape& target, con
 }  // namespace
 
 bool keeps_triangles(const Mesh& mesh, const Shape& neutral, const Shape& points) {
-  return keeps(mesh, mesh.triangles, moved_vertices(mesh, neutral, points), flat_tolerance(mesh));
+  return keeps(mesh, mesh.triangles, moved_vertices(mesh, points), flat_tolerance(mesh));
 }
 
 Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized) {
@@ -58,7 +58,7 @@ Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesiz
     return synthesized;
   const double tolerance = flat_tolerance(mesh);
   auto ok = [&](const std::vector<Triangle>& triangles, const Shape& p) {
-    return keeps(mesh, triangles, moved_vertices(mesh, neutral, p), tolerance);
+    return keeps(mesh, triangles, moved_vertices(mesh, p), tolerance);
   };
   if (ok(mesh.triangles, synthesized)) return synthesized;
   // Largest s in [0, 1] for one group, judged on the triangles that touch it, the other

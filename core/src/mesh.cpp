@@ -118,15 +118,9 @@ Shape mesh_landmarks(const Shape& landmarks) {
   const auto upper = static_cast<std::size_t>(schema.index_of("lip.inner.upper"));
   const auto lower = static_cast<std::size_t>(schema.index_of("lip.inner.lower"));
   Shape out = landmarks;
-  if (glm::dot(landmarks[lower] - landmarks[upper], down) < kTouchingLips * base) out[lower] = landmarks[upper];
-  return out;
-}
-
-std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& neutral, const Shape& landmarks) {
-  assert(landmarks.size() == mesh.landmark_count && neutral.size() == mesh.landmark_count);
-  std::vector<Vec2> out = mesh.vertices;
-  for (std::size_t i = 0; i < landmarks.size(); ++i)
-    if (landmarks[i] != neutral[i]) out[i] = landmarks[i] + (mesh.vertices[i] - neutral[i]);
+  // Which of the two the detector misplaced is unknown: both go to their midpoint.
+  if (glm::dot(landmarks[lower] - landmarks[upper], down) < kTouchingLips * base)
+    out[lower] = out[upper] = 0.5 * (landmarks[upper] + landmarks[lower]);
   return out;
 }
 

@@ -26,11 +26,11 @@ WarpMode parse_warp_mode(std::string_view name) {
 
 FaceRig build_face_rig(const Shape& neutral, int width, int height, const SynthesisOptions& options) {
   FaceRig rig;
-  rig.neutral = neutral;
+  rig.neutral = mesh_landmarks(neutral);  // touching inner lips as one point
   rig.width = width;
   rig.height = height;
   rig.options = options;
-  rig.fcp_mesh = build_face_mesh(mesh_landmarks(neutral), width, height);
+  rig.fcp_mesh = build_face_mesh(rig.neutral, width, height);
   switch (options.warp) {
     case WarpMode::triangles:
       rig.mesh = rig.fcp_mesh;
@@ -47,7 +47,7 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
                     std::to_string(rig.neutral.size()));
   SynthesizedFace face;
   face.points = points;
-  face.moved = moved_vertices(rig.mesh, rig.neutral, points);
+  face.moved = moved_vertices(rig.mesh, points);
   face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
   for (std::size_t i = 0; i < points.size(); ++i)
     face.largest_move_px = std::max(face.largest_move_px, glm::distance(points[i], rig.neutral[i]));

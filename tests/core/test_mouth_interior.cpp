@@ -162,10 +162,11 @@ TEST_CASE("mouth interior: nothing is drawn unless the lips part further than in
   const Shape neutral = test::neutral_face(400, 400);
   const FaceRig rig = build_face_rig(neutral, 400, 400);
   CHECK(mouth_interior_layer(photo, rig, deform_face(rig, neutral)).empty());
-  Shape moved = neutral;  // the whole mouth moves 4 px down and 2 px right: no new gap
+  // From the rig's neutral (its touching inner lips are one point, mesh_landmarks).
+  Shape moved = rig.neutral;  // the whole mouth moves 4 px down and 2 px right: no new gap
   for (int i = 18; i < 30; ++i) moved[i] += Vec2{2, 4};
   CHECK(mouth_interior_layer(photo, rig, deform_face(rig, moved)).empty());
-  Shape barely = neutral;  // parted by less than a pixel
+  Shape barely = rig.neutral;  // parted by less than a pixel
   barely[fcp("lip.inner.lower")].y += 0.9;
   CHECK(mouth_interior_layer(photo, rig, deform_face(rig, barely)).empty());
   const SynthesizedFace open = deform_face(rig, test::open_jaw(neutral, 0.2));
@@ -269,7 +270,7 @@ TEST_CASE("mouth interior: opened mouths on London faces no longer show stretche
       const Shape& neutral = pair.neutral->points;
       const FaceRig rig = build_face_rig(neutral, photo.width, photo.height);
       const SynthesizedFace face =
-          c.jaw > 0 ? deform_face(rig, test::open_jaw(neutral, c.jaw)) : synthesize_face(rig, *model, c.emotion);
+          c.jaw > 0 ? deform_face(rig, test::open_jaw(rig.neutral, c.jaw)) : synthesize_face(rig, *model, c.emotion);
       ++faces;
       if (parting_growth(neutral, face.points) <= kOpenedPx) continue;
       ++opened;

@@ -98,15 +98,16 @@ struct Tally {
 /// Every emotion over the range in steps of kStep and the five mixtures, on one face.
 void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally) {
   const FaceRig rig = build_face_rig(face.points, face.width, face.height);
-  const double base = FaceFrame::of(face.points).base;
+  const Shape& neutral = rig.neutral;  // the given points, touching inner lips as one
+  const double base = FaceFrame::of(neutral).base;
   for (std::size_t e = 0; e < kEmotionCount; ++e) {
     const Shape apex = synthesize_face(rig, model, single(e, kEmotionRange.max)).points;
     std::vector<double> direction;  // the apex motion, the direction a slider moves along
     for (std::size_t i = 0; i < apex.size(); ++i)
-      direction.insert(direction.end(), {apex[i].x - face.points[i].x, apex[i].y - face.points[i].y});
+      direction.insert(direction.end(), {apex[i].x - neutral[i].x, apex[i].y - neutral[i].y});
     double apex_along = 0.0;
     for (double v : direction) apex_along += v * v;
-    Shape previous = face.points;
+    Shape previous = neutral;
     double previous_along = 0.0;
     const int steps = static_cast<int>(std::lround((kEmotionRange.max - kEmotionRange.min) / kStep));
     for (int k = 0; k <= steps; ++k) {
@@ -115,7 +116,7 @@ void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally
       const SynthesizedFace f = synthesize_face(rig, model, single(e, t));
       tally.folded += !f.foldovers.empty();
       tally.limited += f.points != raw;
-      const double move = largest_move(f.points, face.points, base);
+      const double move = largest_move(f.points, neutral, base);
       tally.largest = std::max(tally.largest, move);
       tally.over_bound += move > kSingleBound;
       const double step = largest_move(f.points, previous, base);
@@ -123,8 +124,8 @@ void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally
       tally.rough += step > kStepBound;
       double along = 0.0;
       for (std::size_t i = 0; i < f.points.size(); ++i)
-        along += (f.points[i].x - face.points[i].x) * direction[2 * i] +
-                 (f.points[i].y - face.points[i].y) * direction[2 * i + 1];
+        along += (f.points[i].x - neutral[i].x) * direction[2 * i] +
+                 (f.points[i].y - neutral[i].y) * direction[2 * i + 1];
       if (along < previous_along - 1e-12 * apex_along) ++tally.backsteps;
       if (along < previous_along - kMonotoneSlack * apex_along) {
         if (tally.not_monotone++ < 5)
@@ -144,7 +145,7 @@ void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally
     const SynthesizedFace f = synthesize_face(rig, model, v);
     tally.folded += !f.foldovers.empty();
     tally.limited += f.points != model.synthesize(rig.neutral, v);
-    const double move = largest_move(f.points, face.points, base);
+    const double move = largest_move(f.points, neutral, base);
     tally.largest = std::max(tally.largest, move);
     tally.over_bound += move > kMixtureBound;
   }
@@ -235,17 +236,20 @@ TEST_CASE("plausible range: touching inner lips are one point for the mesh, and 
     const FaceRecord* r = set.find(subject, "neutral", "dlib");
     REQUIRE(r);
     const Shape m = mesh_landmarks(r->points);
-    CHECK(m[lower] == r->points[upper]);
+    const Vec2 mid = 0.5 * (r->points[upper] + r->points[lower]);
+    CHECK(m[lower] == mid);
+    CHECK(m[upper] == mid);
     for (std::size_t i = 0; i < m.size(); ++i)
-      if (i != lower) CHECK(m[i] == r->points[i]);
+      if (i != lower && i != upper) CHECK(m[i] == r->points[i]);
     const FaceRig rig = build_face_rig(r->points, 675, 675);
+    CHECK(rig.neutral == m);
     // Unmoved: the reference mesh exactly (so all sliders at zero warp nothing).
-    CHECK(deform_face(rig, r->points).moved == rig.mesh.vertices);
-    Shape open = r->points;
+    CHECK(deform_face(rig, rig.neutral).moved == rig.mesh.vertices);
+    Shape open = rig.neutral;
     open[lower].y += 5.0;  // the inner lower lip drops 5 px (041: 9.5 px above the outer one)
     const SynthesizedFace f = deform_face(rig, open);
     CHECK(f.foldovers.empty());
-    CHECK(glm::distance(f.moved[lower], r->points[upper] + Vec2{0.0, 5.0}) < 1e-9);
+    CHECK(f.moved[lower] == mid + Vec2{0.0, 5.0});
   }
   // Lips apart (021: 0.21 base) are left where they are.
   const FaceRecord* apart = set.find("021", "neutral", "dlib");

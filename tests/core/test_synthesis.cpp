@@ -14,11 +14,12 @@ TEST_CASE("synthesis: deform_face is the paper's mesh with the given points move
   const Shape neutral = test::neutral_face(400, 400);
   const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true});
   const Mesh mesh = build_face_mesh(mesh_landmarks(neutral), 400, 400);  // its touching lips as one
+  REQUIRE(rig.neutral == mesh_landmarks(neutral));
   REQUIRE(rig.mesh.triangles == mesh.triangles);
-  Shape moved_points = neutral;
+  Shape moved_points = rig.neutral;
   moved_points[24].y += 7.0;  // the lower lip drops 7 px
   const SynthesizedFace face = deform_face(rig, moved_points);
-  CHECK(face.moved == moved_vertices(mesh, neutral, moved_points));
+  CHECK(face.moved == moved_vertices(mesh, moved_points));
   CHECK(face.largest_move_px == doctest::Approx(7.0));
   CHECK(face.foldovers.empty());
   CHECK_THROWS_AS(deform_face(rig, Shape(29)), DataError);
@@ -29,10 +30,10 @@ TEST_CASE("synthesis: synthesize_face follows the model, and all sliders at zero
   const Shape neutral = test::neutral_face(500, 500);
   const FaceRig rig = build_face_rig(neutral, 500, 500);
   const SynthesizedFace still = synthesize_face(rig, *model, EmotionVector{});
-  CHECK(still.points == neutral);
+  CHECK(still.points == rig.neutral);
   CHECK(still.largest_move_px == 0.0);
   const SynthesizedFace happy = synthesize_face(rig, *model, EmotionVector{1, 0, 0, 0, 0, 0});
-  CHECK(happy.points == model->synthesize(neutral, EmotionVector{1, 0, 0, 0, 0, 0}));
+  CHECK(happy.points == model->synthesize(rig.neutral, EmotionVector{1, 0, 0, 0, 0, 0}));
   CHECK(happy.largest_move_px > 1.0);
 }
 

@@ -17,12 +17,12 @@ namespace mien {
 
 /// The share of its neutral signed area every triangle of the face mesh keeps at least.
 /// Triangles flat in the neutral (the touching inner lips of mesh_landmarks) must not
-/// turn negative.
+/// turn negative: the inner lower lip must not rise past the inner upper one.
 inline constexpr double kKeptArea = 0.05;
 
 /// `synthesized` (pixels, FCP30 order) with each schema group's motion from `neutral`
 /// scaled down as little as needed (bisection to 1e-4 of the motion) so that `mesh`
-/// (build_face_mesh on mesh_landmarks(neutral)) keeps every triangle as above. Points
+/// (build_face_mesh on `neutral`, as FaceRig::fcp_mesh) keeps every triangle as above. Points
 /// that do not move come back bit for bit; a shape that keeps every triangle comes back
 /// unchanged. Shapes other than FCP30 come back unchanged.
 Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized);

@@ -45,13 +45,14 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Vec2>& points);
 Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height,
                      double ring_margin = 0.6);
 
-/// The landmarks a face mesh should be built on. For an FCP30 face whose inner lips
+/// The neutral landmarks a face rig is built on. For an FCP30 face whose inner lips
 /// touch (lip.inner.lower less than kTouchingLips base below lip.inner.upper along the
-/// face's vertical, or above it), lip.inner.lower is placed on lip.inner.upper: the
+/// face's vertical, or above it), both are placed on their midpoint: the
 /// lips of a closed mouth cannot lie across each other, and a detector's pixel of
-/// crossing would otherwise make the mouth's own triangles turn over as soon as the
-/// lips part. The two triangles between them are then flat in the reference (never
-/// reported as folds) and open up as the lips part. Any other shape comes back as given.
+/// crossing (9 of the 69 London faces) would otherwise make the mouth's own triangles
+/// turn over as soon as the lips part. The two triangles between them are then flat in
+/// the reference (never reported as folds) and open up as the lips part. Any other shape
+/// comes back as given.
 inline constexpr double kTouchingLips = 0.02;
 Shape mesh_landmarks(const Shape& landmarks);
 
@@ -61,10 +62,6 @@ Mesh build_point_mesh(const Shape& points, int image_width, int image_height);
 
 /// The mesh's vertices with the landmarks replaced by `landmarks` (anchors unchanged).
 std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks);
-/// The same for a mesh built on mesh_landmarks(neutral): a landmark that moved from
-/// `neutral` keeps the mesh's correction of it, one that did not is the mesh's vertex
-/// exactly (so an unmoved face is the reference mesh, bit for bit).
-std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& neutral, const Shape& landmarks);
 
 /// Signed area in screen space (positive = counter-clockwise as drawn, y down).
 double signed_area(Vec2 a, Vec2 b, Vec2 c);

@@ -54,12 +54,12 @@ struct SmoothWarpRig;  // smooth_warp.h: the smooth mode's precomputed field
 
 /// What depends only on the neutral face: built once per face (and per option change).
 struct FaceRig {
-  Shape neutral;           ///< the neutral FCPs, pixels
+  Shape neutral;           ///< the neutral FCPs, pixels: mesh_landmarks of the given ones
   int width = 0;           ///< photo size, pixels
   int height = 0;
   SynthesisOptions options;
   Mesh mesh;               ///< the warp mesh, vertices at their neutral positions
-  /// The paper's mesh over the FCPs (build_face_mesh on mesh_landmarks(neutral)): the
+  /// The paper's mesh over the FCPs (build_face_mesh on `neutral`): the
   /// triangle mode's warp mesh, and in every mode what synthesize_face keeps from
   /// folding (fold_limit.h).
   Mesh fcp_mesh;
