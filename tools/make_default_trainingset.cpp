@@ -61,14 +61,15 @@ struct ActionUnit {
 // databases' apex frames:
 // - AU1+2: a full brow raise lifts the brows 8-10 mm (~0.3 base), most in the middle
 //   of the arch; AU5 shows the sclera above the iris, the upper lid rises 2-3 mm (0.09).
-// - AU4: the inner brows come down ~6-7 mm and together ~3-4 mm each (0.22, 0.12),
-//   the outer ends hardly move.
+// - AU4: the inner brows come down ~9-10 mm and together ~4-5 mm each (0.30, 0.14),
+//   at a steep angle: the outer ends do not move (a frown's brow crosses the top of the
+//   upper lid only at its inner end).
 // - AU26: a jaw dropped for surprise parts the lips ~18 mm: the lower lip goes down
 //   0.55 base with the jaw, the mouth corners follow by ~40% and come inward (the
 //   mouth becomes an upright oval).
-// - AU10: the upper lip rises ~5 mm (0.15), AU15 pulls the corners down ~4 mm (0.13),
+// - AU10: the upper lip rises ~6 mm (0.18), AU15 pulls the corners down ~5 mm (0.15),
 //   AU17 pushes the lower lip up ~3 mm (0.09) and the closed lips with it (the inner
-//   lower lip never rises past the inner upper one: lips do not pass through each other), AU20 pulls the corners out ~5 mm (0.15),
+//   lower lip never rises past the inner upper one: lips do not pass through each other), AU20 pulls the corners out ~6 mm (0.18),
 //   AU23/24 thins the red of the lips by about half (0.07 from above, 0.11 from below).
 const std::vector<ActionUnit>& action_units() {
   static const std::vector<ActionUnit> aus = {
@@ -79,25 +80,25 @@ const std::vector<ActionUnit>& action_units() {
        {{"brow.L.outer", 0.22, 0.0}, {"brow.L.outer_mid", 0.24, 0.0}, {"brow.L.mid", 0.20, 0.0},
         {"brow.L.inner_mid", 0.06, 0.0}}},
       {4, "brow lowerer",
-       {{"brow.L.inner", -0.22, 0.12}, {"brow.L.inner_mid", -0.18, 0.08}, {"brow.L.mid", -0.11, 0.03},
-        {"brow.L.outer_mid", -0.05, 0.0}, {"brow.L.outer", -0.02, 0.0}}},
+       {{"brow.L.inner", -0.30, 0.14}, {"brow.L.inner_mid", -0.22, 0.09}, {"brow.L.mid", -0.12, 0.03},
+        {"brow.L.outer_mid", -0.04, 0.0}, {"brow.L.outer", 0.0, 0.0}}},
       {5, "upper lid raiser", {{"eye.L.top", 0.09, 0.0}}},
-      {7, "lid tightener", {{"eye.L.bottom", 0.06, 0.0}, {"eye.L.top", -0.02, 0.0}}},
+      {7, "lid tightener", {{"eye.L.bottom", 0.07, 0.0}, {"eye.L.top", -0.02, 0.0}}},
       {9, "nose wrinkler",
-       {{"brow.L.inner", -0.10, 0.04}, {"brow.L.inner_mid", -0.07, 0.02}, {"brow.L.mid", -0.03, 0.0},
-        {"eye.L.bottom", 0.05, 0.0}, {"eye.L.top", -0.03, 0.0}, {"lip.upper.L", 0.05, 0.0},
+       {{"brow.L.inner", -0.13, 0.05}, {"brow.L.inner_mid", -0.09, 0.02}, {"brow.L.mid", -0.04, 0.0},
+        {"eye.L.bottom", 0.06, 0.0}, {"eye.L.top", -0.03, 0.0}, {"lip.upper.L", 0.05, 0.0},
         {"lip.upper.mid", 0.04, 0.0}, {"lip.inner.upper", 0.04, 0.0}}},
       {10, "upper lip raiser",
-       {{"lip.upper.L", 0.15, 0.0}, {"lip.upper.mid", 0.12, 0.0}, {"lip.inner.upper", 0.08, 0.0},
+       {{"lip.upper.L", 0.18, 0.0}, {"lip.upper.mid", 0.14, 0.0}, {"lip.inner.upper", 0.10, 0.0},
         {"lip.inner.L", 0.04, 0.0}, {"mouth.L.corner", 0.03, 0.0}}},
       {15, "lip corner depressor",
-       {{"mouth.L.corner", -0.13, -0.02}, {"lip.inner.L", -0.08, -0.01}, {"lip.lower.L", -0.02, 0.0}}},
+       {{"mouth.L.corner", -0.15, -0.02}, {"lip.inner.L", -0.10, -0.01}, {"lip.lower.L", -0.03, 0.0}}},
       {17, "chin raiser",
        {{"lip.lower.L", 0.07, 0.0}, {"lip.lower.mid", 0.09, 0.0}, {"lip.inner.lower", 0.05, 0.0},
         {"lip.inner.upper", 0.05, 0.0}, {"mouth.L.corner", 0.01, 0.0}}},
       {20, "lip stretcher",
-       {{"mouth.L.corner", -0.05, -0.15}, {"lip.inner.L", -0.03, -0.12}, {"lip.upper.L", 0.0, -0.04},
-        {"lip.lower.L", 0.0, -0.04}}},
+       {{"mouth.L.corner", -0.06, -0.18}, {"lip.inner.L", -0.04, -0.15}, {"lip.upper.L", 0.0, -0.05},
+        {"lip.lower.L", 0.0, -0.05}}},
       {23, "lip tightener (with AU24, presser)",
        {{"mouth.L.corner", -0.01, 0.05}, {"lip.inner.L", 0.0, 0.04}, {"lip.upper.L", -0.07, 0.02},
         {"lip.upper.mid", -0.07, 0.0}, {"lip.lower.L", 0.10, 0.02}, {"lip.lower.mid", 0.11, 0.0}}},
@@ -127,12 +128,13 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // lids (narrowing the eyes from below) and turns the corners down, with the brows
   // only a little lower.
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 0.8}, {4, 0.45}, {15, 1.0}, {17, 0.6}, {41, 1.0}}, "sad = 0.8 AU1 + 0.45 AU4 + AU15 + 0.6 AU17 + AU41"},
-      {2, {{4, 1.0}, {5, 0.6}, {7, 1.0}, {23, 1.0}}, "angry = AU4 + 0.6 AU5 + AU7 + AU23"},
-      {3, {{1, 1.0}, {2, 0.5}, {4, 0.55}, {5, 1.2}, {20, 1.0}, {26, 0.55}},
-       "fear = AU1 + 0.5 AU2 + 0.55 AU4 + 1.2 AU5 + AU20 + 0.55 AU26"},
+      {1, {{1, 1.3}, {4, 0.45}, {15, 1.3}, {17, 0.6}, {41, 1.2}},
+       "sad = 1.3 AU1 + 0.45 AU4 + 1.3 AU15 + 0.6 AU17 + 1.2 AU41"},
+      {2, {{4, 1.1}, {5, 0.4}, {7, 1.2}, {17, 0.5}, {23, 1.0}}, "angry = 1.1 AU4 + 0.4 AU5 + 1.2 AU7 + 0.5 AU17 + AU23"},
+      {3, {{1, 1.0}, {2, 0.5}, {4, 0.5}, {5, 1.2}, {7, 0.4}, {20, 1.0}, {26, 0.5}},
+       "fear = AU1 + 0.5 AU2 + 0.5 AU4 + 1.2 AU5 + 0.4 AU7 + AU20 + 0.5 AU26"},
       {4, {{1, 1.0}, {2, 1.0}, {5, 1.0}, {26, 1.0}}, "surprised = AU1 + AU2 + AU5 + AU26"},
-      {5, {{9, 1.0}, {10, 1.0}, {15, 0.8}, {17, 1.0}}, "disgusted = AU9 + AU10 + 0.8 AU15 + AU17"},
+      {5, {{9, 1.2}, {10, 1.2}, {15, 1.0}, {17, 1.0}}, "disgusted = 1.2 AU9 + 1.2 AU10 + AU15 + AU17"},
   };
   return e;
 }
@@ -275,7 +277,7 @@ int main(int argc, char** argv) {
     if (argc == 5) {
       const std::filesystem::path dir = argv[4];
       const auto samples = mien::read_training_set(out, schema).training_samples(schema);
-      for (const char* kind : {mien::model_kind::rbn1, mien::model_kind::rbn2}) {
+      for (const char* kind : {"rbn1", "rbn2"}) {
         mien::TrainOptions options;
         options.kind = kind;
         const auto r = mien::train_model(samples, options, "assets/training/default.json");

@@ -61,11 +61,24 @@ Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesiz
     return keeps(mesh, triangles, moved_vertices(mesh, p), tolerance);
   };
   if (ok(mesh.triangles, synthesized)) return synthesized;
-  // Largest s in [0, 1] for one group, judged on the triangles that touch it, the other
-  // points as they are in `out` (bisection: s = 0 is the neutral, which keeps them all
-  // unless another group's motion breaks them).
-  Shape out = synthesized;
-  auto limit = [&](const std::vector<int>& group) {
+  // Each group alone (the others at the neutral), judged on the triangles that touch
+  // it: the largest s in [0, 1] by bisection (s = 0 is the neutral, which keeps them
+  // all). Then, for triangles shared by two groups, one common factor on all of them.
+  // Both steps always run, so the result changes continuously with the model's shape.
+  const std::vector<std::string> names = {"mouth", "eyes", "brows"};
+  std::vector<std::vector<int>> groups;
+  std::vector<double> scale;
+  auto largest = [&](const std::vector<Triangle>& triangles, auto&& shape_at) {
+    if (ok(triangles, shape_at(1.0))) return 1.0;
+    double lo = 0.0, hi = 1.0;
+    while (hi - lo > 1e-4) {
+      const double mid = 0.5 * (lo + hi);
+      (ok(triangles, shape_at(mid)) ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  for (const std::string& name : names) {
+    const std::vector<int> group = schema.group(name);
     std::vector<Triangle> touching;
     for (const Triangle& t : mesh.triangles)
       for (int v : t)
@@ -73,25 +86,15 @@ Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesiz
           touching.push_back(t);
           break;
         }
-    const Shape current = out;
-    if (ok(touching, scaled(current, neutral, synthesized, group, 1.0))) return;
-    double lo = 0.0, hi = 1.0;
-    while (hi - lo > 1e-4) {
-      const double mid = 0.5 * (lo + hi);
-      (ok(touching, scaled(current, neutral, synthesized, group, mid)) ? lo : hi) = mid;
-    }
-    out = scaled(current, neutral, synthesized, group, lo);
+    scale.push_back(largest(touching, [&](double s) { return scaled(neutral, neutral, synthesized, group, s); }));
+    groups.push_back(group);
+  }
+  auto combined = [&](double lambda) {
+    Shape out = neutral;
+    for (std::size_t g = 0; g < groups.size(); ++g) out = scaled(out, neutral, synthesized, groups[g], lambda * scale[g]);
+    return out;
   };
-  // Group by group, from the mouth (where faces differ most) to the brows; a triangle
-  // shared by two groups is judged again with the second; if a fold is left over after
-  // all three, the whole motion is limited at once.
-  for (const char* name : {"mouth", "eyes", "brows"}) limit(schema.group(name));
-  if (ok(mesh.triangles, out)) return out;
-  std::vector<int> all(schema.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  out = synthesized;
-  limit(all);
-  return out;
+  return combined(largest(mesh.triangles, combined));
 }
 
 }  // namespace mien

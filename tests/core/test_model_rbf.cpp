@@ -216,11 +216,11 @@ TEST_CASE("model: rbn1 responds less to mixtures than to degrees or than rbn2 (s
 TEST_CASE("model: the bundled rbn1 does not blend mixtures, the bundled rbn2 does") {
   // On the bundled models (default training set). Two measurements:
   // 1. spread over 500 random mixtures vs over the 30 degrees (rbn1) and vs rbn2:
-  //    measured 0.38 vs 0.50 and 0.62 base: rbn1 responds less, but is not constant;
+  //    measured 0.41 vs 0.53 and 0.66 base: rbn1 responds less, but is not constant;
   // 2. along the path (1 - t) e_a + t e_b for all 15 pairs, the excursion
   //    (|o - A| + |o - B| - |A - B|) / |A - B| (0 = on the segment between the parts):
-  //    rbn1 mean 1.5 (its mixtures are far from both parts: the weights, up to 6e7 at
-  //    cond 1.9e7, cancel only on the trained axes), rbn2 worst 0.10.
+  //    rbn1 mean 1.4 (its mixtures are far from both parts: the weights, up to 6e7 at
+  //    cond 1.9e7, cancel only on the trained axes), rbn2 worst 0.08.
   const auto rbn1 = mien::load_model(mien::test::assets() / "models" / "rbn1.json");
   const auto rbn2 = mien::load_model(mien::test::assets() / "models" / "rbn2.json");
   std::vector<std::vector<double>> degrees, mixed1, mixed2;

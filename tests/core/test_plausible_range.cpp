@@ -121,7 +121,8 @@ void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally
       tally.over_bound += move > kSingleBound;
       const double step = largest_move(f.points, previous, base);
       tally.largest_step = std::max(tally.largest_step, step);
-      tally.rough += step > kStepBound;
+      if (step > kStepBound && tally.rough++ < 3)
+        MESSAGE(face.name << ": " << kEmotionNames[e] << " jumps " << step << " base at " << t);
       double along = 0.0;
       for (std::size_t i = 0; i < f.points.size(); ++i)
         along += (f.points[i].x - neutral[i].x) * direction[2 * i] +

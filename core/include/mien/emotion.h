@@ -24,8 +24,7 @@ struct EmotionRange {
 inline constexpr EmotionRange kEmotionRange{0.0, 1.0};
 
 /// The range a training label may take: kEmotionRange from the neutral face upwards.
-/// A label says how much of an expression a photo shows, so it starts at 0; the
-/// sliders' negative values are extrapolation at synthesis, never a training target.
+/// A label says how much of an expression a photo shows, from 0 (none) to 1 (its apex).
 inline constexpr EmotionRange kLabelRange{0.0, kEmotionRange.max};
 
 /// True when every value is finite and lies in `range`.
