@@ -234,7 +234,7 @@ hostile_files)
   expect 1 "$MIEN" synth --model "$crashes/model_additive/issue12-output-size-minus-1.json" -o "$work/o.png"
   contains "issue12-output-size-minus-1.json: output_size: is -1"
   expect 1 "$MIEN" train "$crashes/training_set/issue12-emotion-1e308.json" --kind rbn1 -o "$work/m.json"
-  contains "samples[0].emotion[0]: is 1e+308, outside [-1, 2]"
+  contains "samples[0].emotion[0]: is 1e+308, outside [0, 1]"
   # Two coincident FCPs: refused by synth as by warp, naming the file and the points.
   "$MIEN" convert "$fcp" "$work/a.pts" > /dev/null || fail "convert"
   awk 'NR==5 { print "   181.000 188.000"; next } NR==4 { print "   181.000 188.000"; next } { print }' "$work/a.pts" > "$work/dup.pts"

@@ -178,7 +178,7 @@ TEST_CASE("json reader: training-set emotions outside the sliders' range are ref
   json set = json::parse(mien::read_file(mien::test::assets() / "training" / "default.json"));
   set["samples"][3]["emotion"][0] = 1e308;
   write_text(dir / "set.json", set.dump());
-  CHECK(error_of([&] { mien::read_training_set(dir / "set.json"); }).find("set.json: samples[3].emotion[0]: is 1e+308, outside [-1, 2]") !=
+  CHECK(error_of([&] { mien::read_training_set(dir / "set.json"); }).find("set.json: samples[3].emotion[0]: is 1e+308, outside [0, 1]") !=
         std::string::npos);
   set["samples"][3]["emotion"][0] = 2.5;
   write_text(dir / "set.json", set.dump());
