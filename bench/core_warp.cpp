@@ -4,6 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "mien/model.h"
+#include "mien/paths.h"
+#include "mien/synthesis.h"
 #include "mien/warp.h"
 #include "warp_fixture.h"
 
@@ -39,3 +42,66 @@ BENCHMARK(BM_warp_face)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillis
 BENCHMARK(BM_warp_face_threads)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_warp_moving)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_warp_moving_threads)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The smooth warp (WarpMode::smooth): the dense mesh's CPU warp, single-threaded, on
+// the same face and smile; what a slider change costs from the model to pixels in both
+// modes (synthesize_face: model, FCPs, field or mesh, fold-over check; then the warp);
+// and the once-per-face rig.
+namespace {
+
+void BM_warp_smooth(benchmark::State& state) {
+  run_warp(state, mien::bench::smooth_warp_input(static_cast<int>(state.range(0))), 1);
+}
+
+/// range(0) = image side, range(1) = 0 triangles / 1 smooth. Frames alternate between
+/// two slider settings, so every frame computes a new expression and a new warp.
+void BM_slider_frame(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const mien::WarpMode mode = state.range(1) ? mien::WarpMode::smooth : mien::WarpMode::triangles;
+  const mien::Image photo = mien::test::test_picture(size, size, 3);
+  const mien::FaceRig rig = mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true});
+  const auto model = mien::load_model(mien::asset_path("models/additive.json"));
+  const mien::EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
+  mien::Image dst = photo;
+  int frame = 0;
+  for (auto _ : state) {
+    const mien::SynthesizedFace face = mien::synthesize_face(rig, *model, settings[frame++ % 2]);
+    mien::warp_triangles(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, dst, {1});
+    benchmark::DoNotOptimize(dst.pixels.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["triangles"] = static_cast<double>(rig.mesh.triangles.size());
+  state.SetLabel(mode == mien::WarpMode::smooth ? "smooth" : "triangles");
+}
+
+/// The expression alone (model + FCPs + field + fold-overs), no warp.
+void BM_smooth_deform(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const mien::FaceRig rig =
+      mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mien::WarpMode::smooth, true});
+  const auto model = mien::load_model(mien::asset_path("models/additive.json"));
+  int frame = 0;
+  for (auto _ : state) {
+    const mien::SynthesizedFace face =
+        mien::synthesize_face(rig, *model, {0, 0, 0, 0.3, 0.5 + 0.5 * (frame++ % 2), 0});
+    benchmark::DoNotOptimize(face.moved.data());
+  }
+  state.counters["vertices"] = static_cast<double>(rig.mesh.vertices.size());
+}
+
+/// Once per face: centres, TPS system, dense mesh, per-vertex rows.
+void BM_smooth_rig(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const mien::Shape neutral = mien::test::neutral_face(size, size);
+  for (auto _ : state) {
+    const mien::FaceRig rig = mien::build_face_rig(neutral, size, size, {mien::WarpMode::smooth, true});
+    benchmark::DoNotOptimize(rig.mesh.vertices.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_warp_smooth)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_slider_frame)->ArgsProduct({{1024}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_smooth_deform)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_smooth_rig)->Arg(1024)->Unit(benchmark::kMillisecond);

@@ -7,7 +7,10 @@
 //    getAffineTransform, warpAffine of the rect, fillConvexPoly mask, masked copy),
 //    here on 8-bit images (cheaper than the float version most tutorials use).
 // Cases: moving=0 is the face smile (most triangles outside the ring do not move, and
-// mien copies those); moving=1 moves every vertex, anchors too, so nothing is copied.
+// mien copies those); moving=1 moves every vertex, anchors too, so nothing is copied;
+// moving=2 is the face smile on the smooth warp's dense mesh (WarpMode::smooth: a few
+// pixels between vertices over the face, nothing outside its support), against a
+// remap over the whole image's map, as a remap-based smooth warp would do it.
 // Everything single-threaded (cv::setNumThreads(0)) unless the name says threads.
 // OpenCV puts pixel centres at integers: coordinates are shifted by 0.5 here, once.
 
@@ -55,10 +58,15 @@ void scan_converted_map(const WarpInput& in, cv::Mat& map_x, cv::Mat& map_y) {
   }
 }
 
-/// range(0) = image side; range(1) = 0 for the face smile, 1 for every vertex moving.
+/// range(0) = image side; range(1) = 0 for the face smile, 1 for every vertex moving,
+/// 2 for the face smile on the smooth warp's dense mesh.
 WarpInput input_for(const benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
-  return state.range(1) == 0 ? mien::bench::face_warp_input(size) : mien::bench::moving_warp_input(size);
+  switch (state.range(1)) {
+    case 0: return mien::bench::face_warp_input(size);
+    case 1: return mien::bench::moving_warp_input(size);
+    default: return mien::bench::smooth_warp_input(size);
+  }
 }
 
 void finish(benchmark::State& state, const WarpInput& in) {
@@ -153,7 +161,7 @@ void BM_opencv_warp_affine_masks(benchmark::State& state) {
 
 void sizes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"size", "moving"});
-  for (int moving : {0, 1})
+  for (int moving : {0, 1, 2})
     for (int size : {512, 1024, 2048}) b->Args({size, moving});
   b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
@@ -161,4 +169,12 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_mien_warp)->Apply(sizes);
 BENCHMARK(BM_opencv_remap_float_map)->Apply(sizes);
 BENCHMARK(BM_opencv_remap_fixed_map)->Apply(sizes);
-BENCHMARK(BM_opencv_warp_affine_masks)->Apply(sizes);
+// Not on the dense mesh: ten thousand warpAffine calls per frame say nothing new.
+void paper_mesh_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"size", "moving"});
+  for (int moving : {0, 1})
+    for (int size : {512, 1024, 2048}) b->Args({size, moving});
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_opencv_warp_affine_masks)->Apply(paper_mesh_sizes);

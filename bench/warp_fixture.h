@@ -1,12 +1,14 @@
 #pragma once
 // The warp benchmarks' common input: an N x N RGB test picture, the FCP30 face mesh of
-// a synthetic face scaled to the image (90 triangles), and the same face smiling.
-// Shared by mien_bench_core and mien_bench_opencv so both time identical inputs.
+// a synthetic face scaled to the image (90 triangles, or the smooth warp's dense mesh),
+// and the same face smiling. Shared by mien_bench_core and mien_bench_opencv so both
+// time identical inputs.
 
 #include <vector>
 
 #include "mien/image.h"
 #include "mien/mesh.h"
+#include "mien/synthesis.h"
 #include "../tests/core/synthetic_face.h"
 
 namespace mien::bench {
@@ -25,6 +27,17 @@ inline WarpInput face_warp_input(int size, double smile_strength = 1.5) {
   in.mesh = build_face_mesh(test::neutral_face(size, size), size, size);
   in.from = in.mesh.vertices;
   in.to = moved_vertices(in.mesh, test::smiling_face(size, size, smile_strength));
+  return in;
+}
+
+/// The same face and smile on the smooth warp's dense mesh (WarpMode::smooth).
+inline WarpInput smooth_warp_input(int size, double smile_strength = 1.5) {
+  WarpInput in;
+  in.source = test::test_picture(size, size, 3);
+  const FaceRig rig = build_face_rig(test::neutral_face(size, size), size, size, {WarpMode::smooth, true});
+  in.mesh = rig.mesh;
+  in.from = rig.mesh.vertices;
+  in.to = deform_face(rig, test::smiling_face(size, size, smile_strength)).moved;
   return in;
 }
 

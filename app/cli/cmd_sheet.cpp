@@ -99,6 +99,7 @@ int cmd_sheet(const Args& args) {
       .option("fcp", "ANN", "its 30 FCPs (default: the bundled annotation)")
       .option("tile", "PX", "tile side in pixels (default 192)")
       .option("backend", "cpu|gl", "warp on the CPU (default) or the GPU")
+      .option("warp", "triangles|smooth", warp_option_help())
       .flag("points", "mark the synthesized FCPs on each tile")
       .option("output", "OUT.png", "the PNG to write", "o")
       .epilog("Example: mien sheet --model assets/models/additive.json -o docs/figures/sheet_additive.png");
@@ -117,7 +118,7 @@ int cmd_sheet(const Args& args) {
   const Image& face = input.image;
   const Shape& neutral = input.points;
   const auto model = load_model(model_path);
-  const FaceRig rig = build_face_rig(neutral, face.width, face.height);
+  const FaceRig rig = build_face_rig(neutral, face.width, face.height, synthesis_options(p));
   const auto crop = face_crop(neutral, face);
 
   const auto rows = figure2_rows();

@@ -25,6 +25,7 @@ int cmd_synth(const Args& args) {
       .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("emotion", "E", "slider values, e.g. happy=0.8,sad=0.2 or six numbers (default: all zero = neutral)")
       .option("backend", "cpu|gl", "warp on the CPU (default: exact, no context to create) or on the GPU through OSMesa")
+      .option("warp", "triangles|smooth", warp_option_help())
       .option("output", "OUT.png", "the PNG to write", "o")
       .option("points-out", "PTS", "also write the synthesized FCPs in image pixels (.json, .pts or .tem)")
       .epilog("Example: mien synth --emotion happy=1 -o happy.png");
@@ -54,7 +55,7 @@ int cmd_synth(const Args& args) {
   FaceRig rig;
   SynthesizedFace synthesized;
   try {
-    rig = build_face_rig(neutral, face.width, face.height);
+    rig = build_face_rig(neutral, face.width, face.height, synthesis_options(p));
     synthesized = synthesize_face(rig, *model, emotion);
   } catch (const DataError& e) {
     throw pair_problem(e);

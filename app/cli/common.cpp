@@ -14,6 +14,21 @@
 
 namespace mien::cli {
 
+std::string warp_option_help() {
+  return "triangles: the paper's 90-triangle warp; smooth: a thin-plate spline field on a dense mesh, no creases "
+         "(default: " + std::string(warp_mode_name(kDefaultWarpMode)) + ")";
+}
+
+SynthesisOptions synthesis_options(const ArgParser& parser) {
+  SynthesisOptions options;
+  try {
+    options.warp = parse_warp_mode(parser.value_or("warp", std::string(warp_mode_name(kDefaultWarpMode))));
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--warp: ") + e.what());
+  }
+  return options;
+}
+
 Backend parse_backend(const std::string& name) {
   if (name == "cpu") return Backend::cpu;
   if (name == "gl") return Backend::gl;

@@ -46,6 +46,13 @@ struct NeutralFace {
 /// + check_distinct_points.
 NeutralFace load_neutral_face(const ArgParser& parser, int channels = 0);
 
+/// The --warp option's help text, shared by every command that warps a face.
+std::string warp_option_help();
+
+/// --warp triangles|smooth (default kDefaultWarpMode), as SynthesisOptions;
+/// UsageError naming the option for anything else.
+SynthesisOptions synthesis_options(const ArgParser& parser);
+
 /// "cpu" | "gl"; UsageError otherwise.
 Backend parse_backend(const std::string& name);
 

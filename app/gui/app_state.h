@@ -19,6 +19,7 @@
 #include "mien/image.h"
 #include "mien/model.h"
 #include "mien/schema.h"
+#include "mien/synthesis.h"
 #include "mien/training_set.h"
 
 namespace mien::gui {
@@ -73,6 +74,8 @@ struct MixSettings {
   bool show_mesh = false;
   bool show_arrows = true;
   bool show_foldovers = true;
+  /// The paper's triangle warp or the smooth field (synthesis.h).
+  WarpMode warp = kDefaultWarpMode;
   // Animation from neutral to the slider state.
   bool playing = false;
   double play_seconds = 1.5;

@@ -50,7 +50,7 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
     if (new_mesh) {
       mesh_valid_ = false;
       check_distinct_points(neutral, face.annotation_path.filename().string());
-      rig_ = build_face_rig(neutral, face.image.width, face.image.height);
+      rig_ = build_face_rig(neutral, face.image.width, face.image.height, options_);
       renderer.set_mesh(rig_.mesh.vertices, rig_.mesh.triangles);
       mesh_neutral_ = neutral;
       mesh_valid_ = true;

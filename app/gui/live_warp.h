@@ -28,6 +28,13 @@ class LiveWarp {
   void ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face);
   bool has_source(const FaceDocument& face) const { return face.has_image() && image_revision_ == face.image_revision; }
 
+  /// The warp mode of the next update; a change rebuilds the rig (and the GL mesh).
+  void set_warp_mode(WarpMode mode) {
+    if (mode != options_.warp) mesh_valid_ = false;
+    options_.warp = mode;
+  }
+  WarpMode warp_mode() const { return options_.warp; }
+
   /// Forces a rebuild on the next update (e.g. a new GL renderer).
   void invalidate() { valid_ = false; image_revision_ = -1; }
 
@@ -48,6 +55,7 @@ class LiveWarp {
   EmotionVector emotion_{};
   bool valid_ = false;
   bool mesh_valid_ = false;
+  SynthesisOptions options_;
   FaceRig rig_;
   SynthesizedFace face_;
   std::string problem_;

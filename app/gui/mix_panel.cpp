@@ -66,6 +66,16 @@ void MixPanel::draw_side(App& app) {
     ImGui::Checkbox("arrows", &s.mix.show_arrows);
     ImGui::SameLine();
     ImGui::Checkbox("fold-overs", &s.mix.show_foldovers);
+    // The paper's piecewise-affine warp or the smooth field without creases.
+    int warp = s.mix.warp == WarpMode::smooth ? 1 : 0;
+    ImGui::TextUnformatted("warp");
+    ImGui::SameLine();
+    ImGui::RadioButton("triangles", &warp, 0);
+    app.layout.item("mix.warp.triangles");
+    ImGui::SameLine();
+    ImGui::RadioButton("smooth", &warp, 1);
+    app.layout.item("mix.warp.smooth");
+    s.mix.warp = warp == 1 ? WarpMode::smooth : WarpMode::triangles;
   }
   if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::Button("Frame as PNG...")) app.commands.run("mix.export-frame");
@@ -91,6 +101,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     return;
   }
   const EmotionVector emotion = shown_emotion(app);
+  app.live.set_warp_mode(s.mix.warp);
   const bool ok = app.live.update(app.warp_renderer(), s.face, s.edit.points, s.model, emotion, s.options.stats);
   const int w = s.face.image.width, h = s.face.image.height;
   const float label_h = ImGui::GetTextLineHeightWithSpacing();

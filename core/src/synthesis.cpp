@@ -7,6 +7,8 @@
 #include "mien/fold_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
+#include "mien/schema.h"
+#include "mien/smooth_warp.h"
 
 namespace mien {
 
@@ -36,7 +38,8 @@ FaceRig build_face_rig(const Shape& neutral, int width, int height, const Synthe
       rig.mesh = rig.fcp_mesh;
       break;
     case WarpMode::smooth:
-      throw DataError("the smooth warp is not available in this build yet: use --warp triangles");
+      rig.smooth = std::make_shared<const SmoothWarpRig>(build_smooth_warp(neutral, width, height, rig.mesh));
+      break;
   }
   return rig;
 }
@@ -47,8 +50,14 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
                     std::to_string(rig.neutral.size()));
   SynthesizedFace face;
   face.points = points;
-  face.moved = moved_vertices(rig.mesh, points);
-  face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
+  if (rig.smooth) {
+    const std::vector<Vec2> centre_moves = centre_displacements(*rig.smooth, rig.neutral, points);
+    face.moved = smooth_moved_vertices(*rig.smooth, rig.mesh.vertices, centre_moves);
+    face.foldovers = smooth_foldovers(*rig.smooth, rig.mesh, face.moved);
+  } else {
+    face.moved = moved_vertices(rig.mesh, points);
+    face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
+  }
   for (std::size_t i = 0; i < points.size(); ++i)
     face.largest_move_px = std::max(face.largest_move_px, glm::distance(points[i], rig.neutral[i]));
   return face;
@@ -58,6 +67,17 @@ SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model
   const Shape points = model.synthesize(rig.neutral, emotion);
   // Lips that would pass through each other on this face are held where they touch.
   return deform_face(rig, limit_folds(rig.fcp_mesh, rig.neutral, points));
+}
+
+std::vector<Vec2> mouth_opening_polygon(const FaceRig& rig, const SynthesizedFace& face) {
+  if (rig.smooth)
+    return smooth_mouth_opening(*rig.smooth, face.moved, centre_displacements(*rig.smooth, rig.neutral, face.points));
+  const Schema& schema = Schema::fcp30();
+  if (face.points.size() != schema.size()) return {};
+  std::vector<Vec2> out;
+  for (const char* name : {"lip.inner.L", "lip.inner.upper", "lip.inner.R", "lip.inner.lower"})
+    out.push_back(face.points[static_cast<std::size_t>(schema.index_of(name))]);
+  return out;
 }
 
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {

@@ -93,6 +93,28 @@ gl_errors)
   contains "warning: GL backend unavailable"; contains "MIEN_NO_GL is set"
   expect 0 "$MIEN" synth --emotion happy=1 --backend cpu -o "$work/cpu.png"
   expect 0 "$IMGDIFF" "$work/cpu.png" "$work/nogl.png" --max-diff 0; echo "$out" ;;
+smooth_warp)
+  # --warp picks the warp of synth and sheet; at rest the smooth warp is exact too.
+  expect 2 "$MIEN" synth --warp bilinear -o "$work/x.png"; contains "--warp"; contains "triangles or smooth"
+  expect 0 "$MIEN" synth --warp smooth -o "$work/neutral.png"
+  expect 0 "$IMGDIFF" "$face" "$work/neutral.png" --max-diff 0; echo "$out"
+  expect 0 "$MIEN" synth --warp smooth --emotion surprised=1 -o "$work/smooth.png"
+  expect 0 "$MIEN" synth --warp triangles --emotion surprised=1 -o "$work/triangles.png"
+  expect 0 "$IMGDIFF" "$face" "$work/smooth.png" --around "$fcp" --points 18-29 --pad 4 --min-mean-diff 2; echo "$out"
+  expect 1 "$IMGDIFF" "$work/smooth.png" "$work/triangles.png" --max-diff 0; echo "$out"
+  # Outside the face nothing moves: the image corners are the photo's, bit for bit.
+  for r in 0,0,40,40 472,0,512,40 0,472,40,512 472,472,512,512; do
+    expect 0 "$IMGDIFF" "$face" "$work/smooth.png" --region $r --max-diff 0
+  done
+  expect 0 "$MIEN" sheet --warp smooth -o "$work/sheet.png"
+  [ -s "$work/sheet.png" ] || fail "no smooth sheet written"
+  expect 0 "$MIEN" synth --warp smooth --emotion happy=0.7,surprised=0.5 --backend gl -o "$work/gl.png"
+  if grep -q "warning" <<<"$out"; then
+    echo "note: no GL here, the smooth CPU/GPU comparison was not run"
+  else
+    expect 0 "$MIEN" synth --warp smooth --emotion happy=0.7,surprised=0.5 -o "$work/cpu.png"
+    expect 0 "$IMGDIFF" "$work/cpu.png" "$work/gl.png" --max-diff 2; echo "$out"
+  fi ;;
 bad_input)
   expect 1 "$MIEN" synth --face "$work/missing.png" --fcp "$fcp" -o "$work/out.png"; contains "missing.png"
   head -c 200 "$face" > "$work/truncated.png"

@@ -87,6 +87,17 @@ SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model
 /// expressive annotation or an edited shape. DataError when the count differs.
 SynthesizedFace deform_face(const FaceRig& rig, const Shape& points);
 
+/// The synthesized mouth opening, pixels: the polygon between the inner lips as the
+/// warp draws them, from the left inner lip corner along the upper lip to the right
+/// corner and back along the lower lip. Triangle mode: the four inner-lip FCPs
+/// (lip.inner.L, .upper, .R, .lower), the warp's straight lip edges. Smooth mode: the
+/// inner lip lines are curves (the quadratic through the corners and the inner lip
+/// centre), sampled at the dense mesh's slit vertices; the lower side is exactly the
+/// slit's lower copies and the upper side the upper inner lip line, both as warped.
+/// mouth_interior_layer should fill this polygon, so the interior meets the lips
+/// exactly in either mode. Empty for a face that is not FCP30.
+std::vector<Vec2> mouth_opening_polygon(const FaceRig& rig, const SynthesizedFace& face);
+
 /// An RGBA image placed at (x, y) in destination pixels, composited "over" (straight
 /// alpha) by composite_layer and by the GL renderer alike.
 struct ImageLayer {
