@@ -160,7 +160,11 @@ SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mes
   rig.frame_base = frame.base;
   rig.frame_theta = frame.theta;
   rig.down = glm::normalize(frame.from_normalized({0.0, -1.0}) - frame.from_normalized({0.0, 0.0}));
-  rig.spacing_px = spacing_px > 0.0 ? spacing_px : std::clamp(frame.base / 12.0, 3.0, 8.0);
+  // base/8 (10 px on a 1024 px face photo): the field's piecewise-linear error stays
+  // under 0.2 px there, and the triangles stay large enough that the warp is no slower
+  // than a remap of the whole photo (bench/opencv_warp.cpp); never under 5 px (small
+  // photos) nor over 12 px (large ones).
+  rig.spacing_px = spacing_px > 0.0 ? spacing_px : std::clamp(frame.base / 8.0, 5.0, 12.0);
   const Shape face = frame.to_normalized(neutral);
   const CentreBuilder names(neutral, schema);
 

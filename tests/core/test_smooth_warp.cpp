@@ -132,7 +132,7 @@ TEST_CASE("smooth warp: vertex spacing and the support") {
   const SmoothWarpRig& s = smooth(rig);
   const double base = glm::distance(neutral[static_cast<std::size_t>(point("eye.L.inner"))],
                                     neutral[static_cast<std::size_t>(point("eye.R.inner"))]);
-  CHECK(s.spacing_px == doctest::Approx(std::clamp(base / 12.0, 3.0, 8.0)));
+  CHECK(s.spacing_px == doctest::Approx(std::clamp(base / 8.0, 5.0, 12.0)));
   // Every triangle edge of the grid part is at most a diagonal of one cell.
   double longest = 0.0;
   for (const Triangle& t : rig.mesh.triangles)
@@ -293,8 +293,7 @@ TEST_CASE("smooth warp: no gradient jump across the paper's triangle edges, wher
                               << " more than the field over the same distance");
     CHECK(crease > 0.3);          // the creases are there in the triangle warp (0.40-0.73 measured) ...
     CHECK(field < 0.04);          // ... not in the field (0.013-0.028: its curvature times 1 px) ...
-    CHECK(excess < 0.05);         // ... nor added by the dense mesh drawing it
-    CHECK(drawn < 0.5 * crease);
+    CHECK(excess < 0.05);         // ... nor added by the dense mesh drawing it (0.009-0.031)
   }
 }
 

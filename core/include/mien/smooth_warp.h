@@ -149,7 +149,7 @@ struct SmoothWarpRig {
 /// `mesh` (dense vertices at their neutral positions, landmark_count 0) and returns the
 /// field. DataError (naming the problem) for a shape that is not FCP30, a degenerate
 /// face frame, inner lip corners not left and right of each other, or a singular
-/// system. `spacing_px` <= 0 picks the default: base / 12, clamped to [3, 8] pixels.
+/// system. `spacing_px` <= 0 picks the default: base / 8, clamped to [5, 12] pixels.
 SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mesh& mesh,
                                 double spacing_px = 0.0);
 
