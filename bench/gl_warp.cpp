@@ -23,7 +23,11 @@
 #include "gl/overlay_renderer.h"
 #include "gl/warp_renderer.h"
 #include "mien/mesh.h"
+#include "mien/model.h"
+#include "mien/paths.h"
+#include "mien/synthesis.h"
 #include "mien/warp.h"
+#include "../tests/core/synthetic_face.h"
 
 namespace {
 
@@ -123,6 +127,32 @@ void BM_GlWarpFrame(benchmark::State& state) {
     warp.finish();
   }
   set_size_counters(state, size);
+}
+
+/// The app's slider-to-pixels step in either warp mode on the synthetic London-mean face:
+/// the model's expression, the rig's moved vertices (the smooth field or the paper's
+/// mesh), new destination vertices, draw, glFinish. range(1): 0 triangles, 1 smooth.
+void BM_GlSliderFrame(benchmark::State& state) {
+  context().make_current();
+  const int size = static_cast<int>(state.range(0));
+  const WarpMode mode = state.range(1) ? WarpMode::smooth : WarpMode::triangles;
+  const Image image = test_image(size);
+  const FaceRig rig = build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true});
+  const auto model = load_model(asset_path("models/additive.json"));
+  const EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
+  gl::WarpRenderer warp;
+  warp.set_source(image);
+  warp.set_mesh(rig.mesh.vertices, rig.mesh.triangles);
+  int frame = 0;
+  ProcessCpu cpu(state);
+  for (auto _ : state) {
+    const SynthesizedFace face = synthesize_face(rig, *model, settings[frame++ % 2]);
+    warp.set_destination(face.moved);
+    warp.render();
+    warp.finish();
+  }
+  set_size_counters(state, size);
+  state.counters["triangles"] = static_cast<double>(rig.mesh.triangles.size());
 }
 
 /// Same plus glReadPixels into a mien::Image: the CLI's `--backend gl` path per image.
@@ -234,6 +264,7 @@ void BM_CpuWarp(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_GlWarpFrame)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GlSliderFrame)->ArgsProduct({{1024}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GlWarpFrameReadback)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GlWarpAndShow)->Args({1024, 0})->Args({1024, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GlStartup)->Unit(benchmark::kMillisecond)->UseRealTime();
