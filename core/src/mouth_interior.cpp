@@ -6,6 +6,7 @@
 
 #include "mien/schema.h"
 #include "mien/assert.h"
+#include "mien/smooth_warp.h"
 
 namespace mien {
 namespace {
@@ -253,9 +254,14 @@ std::vector<Vec2> LipOpening::polygon() const {
   return out;
 }
 
-LipOpening inner_lip_opening(const FaceRig& /*rig*/, const Shape& points) {
-  const LipPoints& lp = lip_points();
+LipOpening inner_lip_opening(const FaceRig& rig, const Shape& points) {
   MIEN_ASSERT_EQ(points.size(), Schema::fcp30().size(), "mouth interior: an FCP30 face");
+  if (rig.smooth) {  // the smooth warp draws its own curved lip lines (smooth_warp.h)
+    LipOpening out;
+    smooth_lip_lines(*rig.smooth, rig.neutral, points, out.upper, out.lower);
+    return out;
+  }
+  const LipPoints& lp = lip_points();
   const Vec2 left = points[lp.inner_l], right = points[lp.inner_r];
   const double length = glm::distance(left, right);
   const Vec2 along = length > 0 ? (right - left) / length : Vec2{1, 0};

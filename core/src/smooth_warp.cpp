@@ -385,17 +385,25 @@ std::vector<int> smooth_foldovers(const SmoothWarpRig& rig, const Mesh& mesh, co
   return out;
 }
 
-std::vector<Vec2> smooth_mouth_opening(const SmoothWarpRig& rig, const std::vector<Vec2>& moved,
-                                       const std::vector<Vec2>& centre_moves) {
-  std::vector<Vec2> upper;
-  apply_rows(rig.upper_lip_weights, rig.upper_lip_line.size(), centre_moves, upper);
-  std::vector<Vec2> out;
-  const std::size_t n = rig.slit_upper.size();
-  out.push_back(moved[static_cast<std::size_t>(rig.slit_upper.front())]);
-  for (std::size_t q = 1; q + 1 < n; ++q) out.push_back(rig.upper_lip_line[q] + upper[q]);
-  out.push_back(moved[static_cast<std::size_t>(rig.slit_upper.back())]);
-  for (std::size_t q = n - 1; q-- > 1;) out.push_back(moved[static_cast<std::size_t>(rig.slit_lower[q])]);
-  return out;
+void smooth_lip_lines(const SmoothWarpRig& rig, const Shape& neutral, const Shape& points, std::vector<Vec2>& upper,
+                      std::vector<Vec2>& lower) {
+  const std::vector<Vec2> moves = centre_displacements(rig, neutral, points);
+  const std::size_t width = moves.size(), n = rig.slit_lower.size();
+  // The slit's lower copies: their rows of vertex_weights, at their mesh positions.
+  lower.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const float* row = rig.vertex_weights.data() +
+                       static_cast<std::size_t>(rig.vertex_row[static_cast<std::size_t>(rig.slit_lower[q])]) * width;
+    Vec2 d{0.0, 0.0};
+    for (std::size_t j = 0; j < width; ++j) d += static_cast<double>(row[j]) * moves[j];
+    lower[q] = from_face(rig, rig.slit_line[q]) + d;
+  }
+  std::vector<Vec2> carried;
+  apply_rows(rig.upper_lip_weights, rig.upper_lip_line.size(), moves, carried);
+  upper.resize(n);
+  for (std::size_t q = 0; q < n; ++q) upper[q] = rig.upper_lip_line[q] + carried[q];
+  upper.front() = lower.front();
+  upper.back() = lower.back();
 }
 
 }  // namespace mien

@@ -7,7 +7,6 @@
 #include "mien/fold_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
-#include "mien/schema.h"
 #include "mien/smooth_warp.h"
 
 namespace mien {
@@ -67,17 +66,6 @@ SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model
   const Shape points = model.synthesize(rig.neutral, emotion);
   // Lips that would pass through each other on this face are held where they touch.
   return deform_face(rig, limit_folds(rig.fcp_mesh, rig.neutral, points));
-}
-
-std::vector<Vec2> mouth_opening_polygon(const FaceRig& rig, const SynthesizedFace& face) {
-  if (rig.smooth)
-    return smooth_mouth_opening(*rig.smooth, face.moved, centre_displacements(*rig.smooth, rig.neutral, face.points));
-  const Schema& schema = Schema::fcp30();
-  if (face.points.size() != schema.size()) return {};
-  std::vector<Vec2> out;
-  for (const char* name : {"lip.inner.L", "lip.inner.upper", "lip.inner.R", "lip.inner.lower"})
-    out.push_back(face.points[static_cast<std::size_t>(schema.index_of(name))]);
-  return out;
 }
 
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {

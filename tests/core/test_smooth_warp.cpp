@@ -10,6 +10,7 @@
 #include "core/synthetic_face.h"
 #include "mien/error.h"
 #include "mien/model.h"
+#include "mien/mouth_interior.h"
 #include "mien/paths.h"
 #include "mien/schema.h"
 #include "mien/smooth_warp.h"
@@ -218,10 +219,17 @@ TEST_CASE("smooth warp: the lips part as the inner lips do; a closed pair on eit
   CHECK(l.y - u.y == doctest::Approx(18.0).epsilon(0.06));
   CHECK(s.slit_upper.front() == s.slit_lower.front());  // the corners are shared
   CHECK(s.slit_upper.back() == s.slit_lower.back());
-  // The opening polygon follows the slit: lower side = the lower copies, as moved.
-  const std::vector<Vec2> opening = mouth_opening_polygon(rig, face);
-  REQUIRE(opening.size() == 2 * s.slit_upper.size() - 2);
-  CHECK(opening.back() == face.moved[static_cast<std::size_t>(s.slit_lower[1])]);
+  // The mouth layer's opening (inner_lip_opening) follows the warp's lips: its lower
+  // chain is the slit's lower copies as moved, its upper chain ends on the corners.
+  const LipOpening lips = inner_lip_opening(rig, open);
+  REQUIRE(lips.lower.size() == s.slit_lower.size());
+  REQUIRE(lips.upper.size() == s.slit_upper.size());
+  for (std::size_t q = 0; q < lips.lower.size(); ++q)
+    CHECK(glm::distance(lips.lower[q], face.moved[static_cast<std::size_t>(s.slit_lower[q])]) < 1e-4);
+  CHECK(lips.upper.front() == lips.lower.front());
+  CHECK(lips.upper.back() == lips.lower.back());
+  CHECK(glm::distance(lips.upper[mid], u) < 0.5);  // the upper inner lip line, at the slit's middle
+  const std::vector<Vec2> opening = lips.polygon();
   double area = 0.0;
   for (std::size_t k = 0; k < opening.size(); ++k) {
     const Vec2 a = opening[k], b = opening[(k + 1) % opening.size()];
@@ -232,12 +240,15 @@ TEST_CASE("smooth warp: the lips part as the inner lips do; a closed pair on eit
   // A lens 18 px high over the mouth's width: between a triangle's and a rectangle's area.
   CHECK(std::abs(area) / 2 > 0.5 * width * 18.0);
   CHECK(std::abs(area) / 2 < 1.0 * width * 18.0);
-  // Triangle mode's polygon: the four inner-lip FCPs.
-  const FaceRig paper = build_face_rig(neutral, size, size, {WarpMode::triangles, true});
-  const std::vector<Vec2> four = mouth_opening_polygon(paper, deform_face(paper, open));
-  REQUIRE(four.size() == 4);
-  CHECK(four[1] == open[static_cast<std::size_t>(up)]);
-  CHECK(four[3] == open[static_cast<std::size_t>(low)]);
+  // At rest the closed mouth's opening has no area.
+  const LipOpening rest = inner_lip_opening(rig, neutral);
+  double rest_area = 0.0;
+  const std::vector<Vec2> rest_polygon = rest.polygon();
+  for (std::size_t k = 0; k < rest_polygon.size(); ++k) {
+    const Vec2 a = rest_polygon[k], b = rest_polygon[(k + 1) % rest_polygon.size()];
+    rest_area += a.x * b.y - b.x * a.y;
+  }
+  CHECK(std::abs(rest_area) / 2 < 0.05 * width * 18.0);
 }
 
 TEST_CASE("smooth warp: no gradient jump across the paper's triangle edges, where the triangle warp has creases") {

@@ -170,9 +170,13 @@ Vec2 smooth_field_at(const SmoothWarpRig& rig, Vec2 point, SlitSide side, const 
 /// (the lower lip's copy above the upper one's).
 std::vector<int> smooth_foldovers(const SmoothWarpRig& rig, const Mesh& mesh, const std::vector<Vec2>& moved);
 
-/// The synthesized mouth opening: the moved upper inner lip line from the left corner to
-/// the right, then the moved lower copies of the slit back to the left (corners once).
-std::vector<Vec2> smooth_mouth_opening(const SmoothWarpRig& rig, const std::vector<Vec2>& moved,
-                                       const std::vector<Vec2>& centre_moves);
+/// The inner lip lines as this warp draws them, for the FCPs moved from `neutral` to
+/// `points`: `upper` = the upper inner lip line (the quadratic through the inner lip
+/// corners and lip.inner.upper) carried by the upper side's field, `lower` = the slit's
+/// lower copies as the mesh moves them (to float rounding, 1e-4 px); both from lip.inner.L to lip.inner.R,
+/// one point per slit vertex, the ends shared. mouth_interior.h's inner_lip_opening
+/// returns these for a smooth rig, so the mouth layer meets the warped lips exactly.
+void smooth_lip_lines(const SmoothWarpRig& rig, const Shape& neutral, const Shape& points, std::vector<Vec2>& upper,
+                      std::vector<Vec2>& lower);
 
 }  // namespace mien

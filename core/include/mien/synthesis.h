@@ -41,7 +41,13 @@ enum class WarpMode {
 std::string_view warp_mode_name(WarpMode mode);
 /// DataError listing the valid names for anything else.
 WarpMode parse_warp_mode(std::string_view name);
-/// The mode front ends start in.
+/// The mode front ends start in. The smooth warp looks better on every face compared
+/// (docs/figures/warp_triangles_vs_smooth.png: no creases along the 90-triangle mesh's
+/// edges, the chin follows a dropping jaw, the lower lip stays one curve), but with it
+/// one London face (140, jaw opened by 0.12 of the mouth width) keeps 20.7% of its
+/// opened mouth in the lips' colour, over the mouth interior's 20% bar
+/// (tests/core/test_mouth_interior.cpp), so the paper's warp stays the default until
+/// the layer holds the bar in both modes.
 inline constexpr WarpMode kDefaultWarpMode = WarpMode::triangles;
 
 struct SynthesisOptions {
@@ -86,17 +92,6 @@ SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model
 /// The same for FCPs given directly (pixels, the rig's schema order), e.g. a real
 /// expressive annotation or an edited shape. DataError when the count differs.
 SynthesizedFace deform_face(const FaceRig& rig, const Shape& points);
-
-/// The synthesized mouth opening, pixels: the polygon between the inner lips as the
-/// warp draws them, from the left inner lip corner along the upper lip to the right
-/// corner and back along the lower lip. Triangle mode: the four inner-lip FCPs
-/// (lip.inner.L, .upper, .R, .lower), the warp's straight lip edges. Smooth mode: the
-/// inner lip lines are curves (the quadratic through the corners and the inner lip
-/// centre), sampled at the dense mesh's slit vertices; the lower side is exactly the
-/// slit's lower copies and the upper side the upper inner lip line, both as warped.
-/// mouth_interior_layer should fill this polygon, so the interior meets the lips
-/// exactly in either mode. Empty for a face that is not FCP30.
-std::vector<Vec2> mouth_opening_polygon(const FaceRig& rig, const SynthesizedFace& face);
 
 /// An RGBA image placed at (x, y) in destination pixels, composited "over" (straight
 /// alpha) by composite_layer and by the GL renderer alike.
