@@ -37,7 +37,7 @@ FaceRig build_face_rig(const Shape& neutral, int width, int height, const Synthe
       rig.mesh = rig.fcp_mesh;
       break;
     case WarpMode::smooth:
-      rig.smooth = std::make_shared<const SmoothWarpRig>(build_smooth_warp(neutral, width, height, rig.mesh));
+      rig.smooth = std::make_shared<const SmoothWarpRig>(build_smooth_warp(rig.neutral, width, height, rig.mesh));
       break;
   }
   return rig;
