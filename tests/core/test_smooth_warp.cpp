@@ -115,7 +115,7 @@ TEST_CASE("smooth warp: all sliders at zero give back the photo bit for bit") {
   const FaceRig rig = build_face_rig(neutral, size, size, {WarpMode::smooth, true});
   CHECK(rig.mesh.landmark_count == 0);
   CHECK(rig.mesh.triangles.size() > 2000);  // dense: a few pixels between vertices
-  const SynthesizedFace still = deform_face(rig, neutral);
+  const SynthesizedFace still = deform_face(rig, rig.neutral);
   CHECK(still.moved == rig.mesh.vertices);
   CHECK(still.foldovers.empty());
   const auto model = load_model(asset_path("models/additive.json"));
