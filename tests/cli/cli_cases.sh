@@ -103,7 +103,8 @@ smooth_warp)
   expect 0 "$IMGDIFF" "$face" "$work/smooth.png" --around "$fcp" --points 18-29 --pad 4 --min-mean-diff 2; echo "$out"
   expect 1 "$IMGDIFF" "$work/smooth.png" "$work/triangles.png" --max-diff 0; echo "$out"
   # Outside the face nothing moves: the image corners are the photo's, bit for bit.
-  for r in 0,0,40,40 472,0,512,40 0,472,40,512 472,472,512,512; do
+  e=$((size - 40))
+  for r in 0,0,40,40 $e,0,$size,40 0,$e,40,$size $e,$e,$size,$size; do
     expect 0 "$IMGDIFF" "$face" "$work/smooth.png" --region $r --max-diff 0
   done
   expect 0 "$MIEN" sheet --warp smooth -o "$work/sheet.png"
