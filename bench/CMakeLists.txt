@@ -23,4 +23,7 @@ if(MIEN_BUILD_APP)
     add_executable(mien_bench_gl ${MIEN_GL_BENCH_SOURCES})
     target_link_libraries(mien_bench_gl PRIVATE mien_gl mien_core benchmark::benchmark_main mien_warnings)
   endif()
+  # mien batch's throughput (faces per second): the CLI's batch runner on real faces.
+  add_executable(mien_bench_batch cli_batch.cpp)
+  target_link_libraries(mien_bench_batch PRIVATE mien_cli mien_core benchmark::benchmark_main mien_warnings)
 endif()

@@ -16,6 +16,7 @@ packages=(
   libjpeg-dev libblas-dev liblapack-dev                 # dlib's CMake config links these by path
   doctest-dev libbenchmark-dev                          # tests and benchmarks
   clang libclang-rt-14-dev                              # fuzzing (libFuzzer; .ci/run step 3)
+  ffmpeg                                                # GIF and MP4 (mien animate, the app's animation export)
   xvfb xauth xdotool imagemagick                        # the GUI test (virtual display, clicks, screenshots)
 )
 

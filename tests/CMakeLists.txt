@@ -3,8 +3,10 @@
 #   cli   the mien executable end to end   gui  Xvfb + xdotool
 #   observer  tools/observer's recognisers judging mien's faces (Node; skipped without it)
 #   app   the app's commands, headless (also labelled core: no GL, no display)
-# Tests that read data/ print "SKIPPED: <reason>" and are reported as skipped
-# by CTest when it is absent (MIEN_SHARED_DATA points them elsewhere).
+# The real faces (data/london, data/lisa) are in the repository, so the tests that read
+# them always run; a missing data/ is a failure, not a skip (MIEN_SHARED_DATA points
+# them elsewhere). "SKIPPED: <reason>" is kept for what a machine may lack (GL, dlib,
+# Xvfb, ffmpeg, Node).
 find_package(doctest REQUIRED)
 include(doctest)
 

@@ -12,7 +12,8 @@
 
 namespace mien::test {
 
-/// data/ when present (MIEN_SHARED_DATA overrides), else nullopt.
+/// The real-face sets: the repository's data/ (MIEN_SHARED_DATA points elsewhere), or
+/// nullopt when that folder has no london/ set.
 inline std::optional<std::filesystem::path> shared_data() {
   std::filesystem::path p = MIEN_TEST_SHARED_DATA;
   if (const char* env = std::getenv("MIEN_SHARED_DATA")) p = env;
@@ -35,10 +36,15 @@ inline std::filesystem::path temp_dir(const std::string& name) {
 
 /// Use at the top of a test that needs data/:
 ///   auto data = MIEN_REQUIRE_SHARED_DATA();
-/// CTest reports the test as skipped (SKIP_REGULAR_EXPRESSION "SKIPPED:").
-#define MIEN_REQUIRE_SHARED_DATA()                                                        \
-  ([]() {                                                                                 \
-    auto d = mien::test::shared_data();                                                   \
-    if (!d) MESSAGE("SKIPPED: data/ is absent (set MIEN_SHARED_DATA to run this)"); \
-    return d;                                                                             \
+///   if (!data) return;
+/// data/ is part of the repository, so its absence fails the test (naming the folder
+/// looked in) instead of skipping it: a skip would hide a broken checkout.
+#define MIEN_REQUIRE_SHARED_DATA()                                                                  \
+  ([]() {                                                                                           \
+    auto d = mien::test::shared_data();                                                             \
+    if (!d)                                                                                         \
+      FAIL_CHECK("the repository's data/ has no london/ set (looked in "                            \
+                 << (std::getenv("MIEN_SHARED_DATA") ? std::getenv("MIEN_SHARED_DATA") : MIEN_TEST_SHARED_DATA) \
+                 << "; MIEN_SHARED_DATA overrides it)");                                            \
+    return d;                                                                                       \
   }())

@@ -44,6 +44,8 @@ class ArgParser {
   bool has(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
   std::string usage() const;
+  /// The command's name ("synth"), for messages.
+  const std::string& command() const { return command_; }
 
   /// Parses an integer/double option value strictly (UsageError naming the option).
   int int_value(const std::string& name, int fallback) const;

@@ -28,6 +28,8 @@ constexpr Command kCommands[] = {
     {"overlay", "draw a face's FCPs, their names and its face frame into a PNG", cmd_overlay},
     {"eval", "measure smile transfer on real faces (London layout)", cmd_eval},
     {"sheet", "render a contact sheet like the paper's Figure 2", cmd_sheet},
+    {"batch", "synthesize many faces x many expressions (manifest or folder), on all cores", cmd_batch},
+    {"animate", "an expression sequence (continuum) as PNG frames, a GIF or an MP4", cmd_animate},
     {"teach", "render one step of the Teach view (the method, step by step) into a PNG", cmd_teach},
 };
 

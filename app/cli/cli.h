@@ -37,6 +37,8 @@ int cmd_eval(const Args& args);
 int cmd_sheet(const Args& args);   ///< contact sheet like the paper's Figure 2
 int cmd_detect(const Args& args);
 int cmd_overlay(const Args& args);
+int cmd_batch(const Args& args);    ///< many faces x many expressions, on all cores
+int cmd_animate(const Args& args);  ///< an expression sequence as PNG frames, GIF or MP4
 int cmd_teach(const Args& args);   ///< one Teach step as a PNG (cmd_teach.cpp: renders the app's Teach page, gui/teach_offscreen.h)
 
 }  // namespace mien::cli

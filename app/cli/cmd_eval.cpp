@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "cli/json_output.h"
 #include "mien/error.h"
 #include "mien/evaluation.h"
 #include "mien/face_frame.h"
@@ -63,6 +64,39 @@ void print_results(const std::vector<PredictorResult>& results) {
     std::printf("  %-22s better for %2d, worse for %2d, tied %2d\n", r.name.c_str(), better, worse,
                 static_cast<int>(r.per_subject.size()) - better - worse);
   }
+}
+
+/// The same results as one JSON document: per predictor the summary, and the paired
+/// comparison with the paper's pipeline.
+Json results_json(const std::vector<PredictorResult>& results) {
+  const PredictorResult* paper = nullptr;
+  for (const auto& r : results)
+    if (r.name == "paper") paper = &r;
+  Json list = Json::array();
+  for (const auto& r : results) {
+    const auto& s = r.summary;
+    Json item{{"name", r.name},
+              {"subjects", s.subjects},
+              {"mean", s.mean},
+              {"median", s.median},
+              {"p95", s.p95},
+              {"mouth", s.mouth},
+              {"brows", s.brows},
+              {"eyes", s.eyes}};
+    if (paper && &r != paper && r.per_subject.size() == paper->per_subject.size()) {
+      int better = 0, worse = 0;
+      for (std::size_t i = 0; i < r.per_subject.size(); ++i) {
+        const double a = subject_mean(r.per_subject[i]), b = subject_mean(paper->per_subject[i]);
+        better += a < b - 1e-12;
+        worse += a > b + 1e-12;
+      }
+      item["paired_with_paper"] = {{"better", better},
+                                   {"worse", worse},
+                                   {"tied", static_cast<int>(r.per_subject.size()) - better - worse}};
+    }
+    list.push_back(std::move(item));
+  }
+  return list;
 }
 
 std::vector<PredictorSpec> pick_predictors(const std::vector<PredictorSpec>& all, const std::optional<std::string>& names) {
@@ -201,10 +235,16 @@ int cmd_eval(const Args& args) {
       .flag("compare-models", "instead: compare the model kinds on a training set (leave-one-out on the degree "
                               "samples, mixture paths happy->sad and happy->surprised)")
       .option("training", "SET", "training set for --compare-models (default: the bundled default set)")
+      .flag("json", "print the results as one JSON document on stdout (units of base; not with --compare-models)")
       .epilog("Examples:\n  mien eval --data data/london --folds 10\n"
               "  mien eval --train setA --test setB --predictors none,paper\n  mien eval --compare-models");
   if (!p.parse(args)) return 0;
-  if (p.has("compare-models")) return compare_models(p);
+  if (p.has("compare-models")) {
+    if (p.has("json")) throw UsageError("--json is offered for the smile-transfer evaluation, not --compare-models");
+    return compare_models(p);
+  }
+  const bool json = p.has("json");
+  Json doc{{"command", "eval"}};
 
   const std::string source = p.value_or("source", "dlib");
   const auto kinds = p.has("models") ? split_list(*p.value("models")) : model_kinds();
@@ -217,8 +257,12 @@ int cmd_eval(const Args& args) {
     if (p.has("folds") || p.has("data")) throw UsageError("--train/--test is a fixed split: leave out --folds and --data");
     const auto train = load_pairs(p.required("train"), source);
     const auto test = load_pairs(p.required("test"), source);
-    std::printf("fixed split: train %zu subjects (%s), test %zu subjects (%s), source %s\n", train.size(),
-                p.required("train").c_str(), test.size(), p.required("test").c_str(), source.c_str());
+    if (json)
+      doc.update(Json{{"mode", "split"}, {"train", p.required("train")}, {"test", p.required("test")},
+                      {"train_subjects", train.size()}, {"test_subjects", test.size()}, {"source", source}});
+    else
+      std::printf("fixed split: train %zu subjects (%s), test %zu subjects (%s), source %s\n", train.size(),
+                  p.required("train").c_str(), test.size(), p.required("test").c_str(), source.c_str());
     results = evaluate_split(train, test, predictors);
   } else {
     const std::string dir = p.value_or("data", (data_dir() / "london").string());
@@ -228,9 +272,19 @@ int cmd_eval(const Args& args) {
     if (static_cast<std::size_t>(folds) > pairs.size())
       throw UsageError("--folds " + std::to_string(folds) + ": more folds than the " + std::to_string(pairs.size()) +
                        " subjects in " + dir);
-    std::printf("%d-fold cross-validation by subject: %zu subjects from %s, source %s\n", folds, pairs.size(),
-                dir.c_str(), source.c_str());
+    if (json)
+      doc.update(Json{{"mode", "cross-validation"}, {"data", dir}, {"folds", folds}, {"subjects", pairs.size()},
+                      {"source", source}});
+    else
+      std::printf("%d-fold cross-validation by subject: %zu subjects from %s, source %s\n", folds, pairs.size(),
+                  dir.c_str(), source.c_str());
     results = evaluate_cross_validation(pairs, predictors, folds);
+  }
+  if (json) {
+    doc["units"] = "base";
+    doc["predictors"] = results_json(results);
+    print_json(doc);
+    return 0;
   }
   print_results(results);
   return 0;

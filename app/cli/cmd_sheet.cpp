@@ -96,13 +96,14 @@ int cmd_sheet(const Args& args) {
                        "degrees of happy and five mixtures, warped from a neutral face.");
   p.option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("face", "IMG", "neutral face photo (default: the bundled face)")
-      .option("fcp", "ANN", "its 30 FCPs (default: the bundled annotation)")
+      .option("fcp", "ANN", "its 30 FCPs (default: the bundled annotation; with --face alone, placed by dlib)")
       .option("tile", "PX", "tile side in pixels (default 192)")
       .option("backend", "cpu|gl", "warp on the CPU (default) or the GPU")
       .option("warp", "triangles|smooth", warp_option_help())
       .flag("points", "mark the synthesized FCPs on each tile")
       .option("output", "OUT.png", "the PNG to write", "o")
       .epilog("Example: mien sheet --model assets/models/additive.json -o docs/figures/sheet_additive.png");
+  add_face_index_option(p);
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
   require_extension(out, ".png", "--output");

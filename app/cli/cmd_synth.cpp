@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/common.h"
+#include "cli/json_output.h"
 #include "mien/annotation.h"
 #include "mien/emotion.h"
 #include "mien/error.h"
@@ -21,14 +22,18 @@ namespace mien::cli {
 int cmd_synth(const Args& args) {
   ArgParser p("synth", "Synthesize an expression on a neutral face and write the warped photo as PNG.");
   p.option("face", "IMG", "neutral face photo, PNG or JPEG (default: the bundled face)")
-      .option("fcp", "ANN", "its 30 FCPs: .json, .pts (30 or 68 points) or .tem (30 or 189) (default: the bundled annotation)")
+      .option("fcp", "ANN", "its 30 FCPs: .json, .pts (30 or 68 points) or .tem (30 or 189) (default: the bundled "
+                            "annotation; with --face alone they are placed automatically by dlib)")
       .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("emotion", "E", "slider values, e.g. happy=0.8,sad=0.2 or six numbers (default: all zero = neutral)")
       .option("backend", "cpu|gl", "warp on the CPU (default: exact, no context to create) or on the GPU through OSMesa")
       .option("warp", "triangles|smooth", warp_option_help())
       .option("output", "OUT.png", "the PNG to write", "o")
       .option("points-out", "PTS", "also write the synthesized FCPs in image pixels (.json, .pts or .tem)")
-      .epilog("Example: mien synth --emotion happy=1 -o happy.png");
+      .epilog("Examples:\n  mien synth --emotion happy=1 -o happy.png\n"
+              "  mien synth --face photo.jpg --emotion happy=0.8,sad=0.2 -o out.png   (FCPs placed by dlib)");
+  add_face_index_option(p);
+  add_json_flag(p);
   if (!p.parse(args)) return 0;
   const std::string out = p.required("output");
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
@@ -83,6 +88,24 @@ int cmd_synth(const Args& args) {
   outputs.commit();
 
   const double max_move = synthesized.largest_move_px;
+  if (p.has("json")) {
+    Json doc{{"command", "synth"},
+             {"output", out},
+             {"width", result.width},
+             {"height", result.height},
+             {"backend", used == Backend::gl ? "gl" : "cpu"},
+             {"face", face_path},
+             {"fcp", input.placed ? Json(placement_json(*input.placed)) : Json{{"source", "file"}, {"path", input.files.points}}},
+             {"model", model_path},
+             {"model_kind", model->kind()},
+             {"emotion", emotion_json(emotion)},
+             {"largest_move_px", max_move},
+             {"foldovers", folds.size()},
+             {"points", points_json(expressive)}};
+    if (const auto pts = p.value("points-out")) doc["points_out"] = *pts;
+    print_json(doc);
+    return 0;
+  }
   std::printf("wrote %s (%dx%d, %s, model %s, emotion %s, largest FCP move %.2f px)\n", out.c_str(),
               result.width, result.height, used == Backend::gl ? "gl" : "cpu", model->kind().c_str(),
               format_emotion(emotion).c_str(), max_move);

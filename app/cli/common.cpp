@@ -71,10 +71,17 @@ Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const S
 }
 
 FaceFiles face_files(const ArgParser& parser) {
-  if (parser.has("face") && !parser.has("fcp"))
-    throw UsageError("--face was given without --fcp: the face's 30 FCPs are needed");
+  if (parser.has("face-index") && parser.has("fcp"))
+    throw UsageError("--face-index picks one of the faces found automatically: leave it out when --fcp is given");
+  if (parser.has("face") && !parser.has("fcp")) return {*parser.value("face"), {}};
   return {parser.value_or("face", asset_path(kDefaultFace).string()),
           parser.value_or("fcp", asset_path(kDefaultFacePoints).string())};
+}
+
+void add_face_index_option(ArgParser& parser) {
+  parser.option("face-index", "K",
+                "with --face and no --fcp, when the photo holds several faces: place the FCPs on face K "
+                "(0 = the largest, by decreasing size)");
 }
 
 void require_extension(const std::string& path, const std::string& extension, const std::string& option) {
@@ -93,15 +100,23 @@ NeutralFace load_neutral_face(const ArgParser& parser, int channels) {
   NeutralFace face;
   face.files = face_files(parser);
   face.image = load_image(face.files.image, channels);
-  face.points = read_fcp30(face.files.points);
-  check_points_fit(face.points, face.image, face.files.points);
-  // The same rules as `warp`: coincident points would collapse a triangle, and the
-  // face frame needs two distinct eye corners; both are the annotation's fault.
-  check_distinct_points(face.points, face.files.points);
-  try {
-    (void)FaceFrame::of(face.points);
-  } catch (const DataError& e) {
-    throw FileError(face.files.points, e.what());
+  if (face.files.points.empty()) {
+    face.placed = place_fcps(face.image, face.files.image, face_index_option(parser));
+    face.points = face.placed->fcp30;
+    std::fprintf(stderr, "mien %s: %s\n", parser.command().c_str(),
+                 describe_placement(*face.placed, face.files.image).c_str());
+    check_points_fit(face.points, face.image, face.files.image);
+    check_distinct_points(face.points, face.files.image);
+  } else {
+    face.points = read_fcp30(face.files.points);
+    check_points_fit(face.points, face.image, face.files.points);
+    check_distinct_points(face.points, face.files.points);
+    // The face frame needs two distinct eye corners: the annotation's fault otherwise.
+    try {
+      (void)FaceFrame::of(face.points);
+    } catch (const DataError& e) {
+      throw FileError(face.files.points, e.what());
+    }
   }
   return face;
 }

@@ -3,9 +3,11 @@
 // and running a warp on the chosen backend (with the GL -> CPU fallback).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/auto_place.h"
 #include "mien/defaults.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
@@ -28,21 +30,27 @@ class ArgParser;
 /// A neutral face and its FCP file, as the --face / --fcp options chose them.
 struct FaceFiles {
   std::string image;
-  std::string points;
+  std::string points;  ///< empty: place the FCPs automatically (a --face without --fcp)
 };
 
-/// Reads --face and --fcp: both default to the bundled face; a --face without --fcp is
-/// a UsageError (another photo's points would be silently wrong).
+/// Reads --face and --fcp: both default to the bundled face; a --face without --fcp
+/// leaves `points` empty (the FCPs are placed automatically); --face-index with --fcp is
+/// a UsageError (there is nothing to pick from).
 FaceFiles face_files(const ArgParser& parser);
+
+/// The options every command that loads a neutral face offers besides --face/--fcp.
+void add_face_index_option(ArgParser& parser);
 
 /// A neutral face as the commands need it: photo and FCPs loaded and checked to fit.
 struct NeutralFace {
   FaceFiles files;
   Image image;
   Shape points;  ///< pixels, FCP30
+  std::optional<AutoPlacement> placed;  ///< set when the FCPs were placed automatically
 };
 
-/// face_files + load_image (`channels` 0 keeps the file's) + read_fcp30 + check_points_fit
+/// face_files + load_image (`channels` 0 keeps the file's) + read_fcp30 (or, without
+/// --fcp, place_fcps with --face-index, saying so on stderr) + check_points_fit
 /// + check_distinct_points.
 NeutralFace load_neutral_face(const ArgParser& parser, int channels = 0);
 

@@ -25,7 +25,8 @@ bool detection_available();
 /// Where the 68-point model is looked for (MIEN_DLIB_MODEL, then Debian's path).
 std::filesystem::path shape_model_path();
 
-/// All faces found, best first. Error when detection is unavailable.
+/// All faces found, best first. Error when detection is unavailable. Safe to call from
+/// several threads (they take turns).
 std::vector<DetectedFace> detect_faces(const Image& image);
 
 }  // namespace mien::detect

@@ -59,6 +59,10 @@ std::vector<DetectedFace> detect_faces(const Image& image) {
   if (image.empty()) throw DataError("face detection: the image is empty");
   Models& m = models();
   const auto grey = to_grey(image);
+  // dlib's detector keeps scratch state in the object (its scanner is mutable), so
+  // concurrent calls (mien batch's workers) must take turns.
+  static std::mutex detector_lock;
+  std::lock_guard lock(detector_lock);
   std::vector<dlib::rect_detection> dets;
   m.detector(grey, dets, 0.0);
   std::vector<DetectedFace> faces;

@@ -1,10 +1,13 @@
 // App: export of the Mix view's frame (PNG) and of an animation from the neutral face to
 // the sliders (a PNG sequence, then a GIF and an MP4 by ffmpeg, run through an argv).
+// The frame maths (mien/animation.h) and the ffmpeg runner (cli/video_encoder.h) are
+// the ones `mien animate` uses.
 #include <algorithm>
 #include <cstdio>
 
 #include "gui/app.h"
-#include "gui/run_program.h"
+#include "cli/video_encoder.h"
+#include "mien/animation.h"
 #include "mien/error.h"
 
 namespace mien::gui {
@@ -22,33 +25,17 @@ void App::export_frame(const fs::path& path) {
   }
 }
 
-namespace {
-
-/// ffmpeg's arguments for the GIF and the MP4 of a frame_%03d.png sequence in `folder`.
-/// The GIF gets a palette made from the frames themselves (ffmpeg's default palette
-/// bands skin badly); the MP4 is H.264 with even sides and yuv420p (what players accept).
-std::vector<std::string> ffmpeg_args(const fs::path& folder, const std::string& filter, const std::string& pix_fmt,
-                                     const fs::path& out) {
-  std::vector<std::string> argv = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", "25",
-                                   "-i", (folder / "frame_%03d.png").string(), "-vf", filter};
-  if (!pix_fmt.empty()) argv.insert(argv.end(), {"-pix_fmt", pix_fmt});
-  argv.push_back(out.string());
-  return argv;
-}
-
-}  // namespace
-
 void App::export_animation(const fs::path& folder) {
   try {
     if (!state.face_complete() || !state.model.model)
       throw Error("nothing to animate: the face needs 30 points and a model");
     fs::create_directories(folder);
     gl::WarpRenderer& warp = warp_renderer();
-    const int frames = std::max(2, state.mix.export_frames);
+    // Linear from neutral to the sliders: frame k of N is the mixture times k / (N - 1).
+    const auto emotions = animation_frames({EmotionVector{}, state.edit.mix}, std::max(2, state.mix.export_frames));
+    const int frames = static_cast<int>(emotions.size());
     for (int k = 0; k < frames; ++k) {
-      const double t = static_cast<double>(k) / (frames - 1);
-      EmotionVector e{};
-      for (std::size_t i = 0; i < kEmotionCount; ++i) e[i] = state.edit.mix[i] * t;
+      const EmotionVector& e = emotions[static_cast<std::size_t>(k)];
       if (!live.update(warp, state.face, state.edit.points, state.model, e, false)) throw Error(live.problem());
       char name[32];
       std::snprintf(name, sizeof name, "frame_%03d.png", k);
@@ -56,10 +43,15 @@ void App::export_animation(const fs::path& folder) {
     }
     std::string done = "exported " + std::to_string(frames) + " frames to " + folder.string();
     if (ffmpeg_available) {
-      const auto gif = ffmpeg_args(folder, "split[a][b];[a]palettegen[p];[b][p]paletteuse", "", folder / "animation.gif");
-      const auto mp4 = ffmpeg_args(folder, "scale=trunc(iw/2)*2:trunc(ih/2)*2", "yuv420p", folder / "animation.mp4");
-      done += run_program(gif) == 0 ? ", animation.gif" : " (ffmpeg failed to make the GIF)";
-      done += run_program(mp4) == 0 ? " and animation.mp4" : " (ffmpeg failed to make the MP4)";
+      const std::string pattern = (folder / "frame_%03d.png").string();
+      for (const char* name : {"animation.gif", "animation.mp4"}) {
+        try {
+          cli::encode_video(pattern, 25.0, folder / name);  // atomic; ffmpeg's message on failure
+          done += std::string(", ") + name;
+        } catch (const Error& e) {
+          done += std::string(" (") + e.what() + ")";
+        }
+      }
     } else {
       done += " (no GIF/video: ffmpeg is not on PATH)";
     }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end tests of the mien CLI on the bundled assets. One case per CTest test:
-#   cli_cases.sh CASE     (env: MIEN, IMGDIFF, MIEN_ASSETS, SHARED_DATA)
+#   cli_cases.sh CASE     (env: MIEN, IMGDIFF, MIEN_ASSETS, SHARED_DATA = the repository's data/)
 # A case prints what it checks; it fails with a message naming the failed check.
 # Exit 77 = skipped (CTest SKIP_RETURN_CODE), with "SKIPPED: reason" printed.
 set -u
@@ -27,7 +27,7 @@ case "$case_name" in
 help)
   expect 0 "$MIEN" --help; contains "synth"; contains "warp"; contains "train"
   expect 0 "$MIEN" --version; contains "mien "
-  for c in synth warp train convert detect overlay eval sheet; do
+  for c in synth warp train convert detect overlay eval sheet batch animate; do
     expect 0 "$MIEN" "$c" --help; contains "usage: mien $c"
   done ;;
 usage_errors)
@@ -158,11 +158,8 @@ convert_round_trip)
   expect 0 "$MIEN" convert "$work/a.tem" "$work/d.pts"
   cmp -s "$work/a.pts" "$work/d.pts" || fail "pts -> tem -> pts is not stable"
   expect 2 "$MIEN" convert "$work/a.pts" "$work/a.txt"; contains "unknown format"
-  if [ -d "$SHARED_DATA/london/tem" ]; then
-    expect 0 "$MIEN" convert "$SHARED_DATA/london/tem/001_neutral.tem" "$work/001.json"; contains "30 points"
-  else
-    echo "note: data/ absent, the FRL-189 .tem case was not run"
-  fi ;;
+  # The London set is in the repository (data/london): its FRL-189 templates convert.
+  expect 0 "$MIEN" convert "$SHARED_DATA/london/tem/001_neutral.tem" "$work/001.json"; contains "30 points" ;;
 train_models)
   expect 0 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn1 --sigma 0.5 -o "$work/rbn1.json"
   contains "sigma"; contains "condition"
@@ -183,12 +180,173 @@ sheet_and_eval)
   [ -s "$work/sheet.png" ] || fail "no sheet written"
   expect 1 "$MIEN" sheet --model "$work/none.json" -o "$work/sheet2.png"; contains "none.json"
   expect 1 "$MIEN" eval --data "$work/no-such-set"; contains "no-such-set"
-  if [ -f "$SHARED_DATA/london/fcp30.csv" ]; then
-    expect 0 "$MIEN" eval --data "$SHARED_DATA/london" --folds 5 --predictors none,paper
-    contains "predictor=none subjects=69"; contains "predictor=paper subjects=69"
+  expect 0 "$MIEN" eval --data "$SHARED_DATA/london" --folds 5 --predictors none,paper
+  contains "predictor=none subjects=69"; contains "predictor=paper subjects=69"
+  # No arguments: the bundled London set, 10 folds, and exactly the table of
+  # docs/evaluation.md section 1 (every figure and the paired counts, row by row).
+  expect 0 "$MIEN" eval
+  contains "10-fold cross-validation by subject: 69 subjects"
+  OUT="$out" python3 - "$MIEN_ASSETS/../docs/evaluation.md" <<'PY' || fail "mien eval does not print the table of docs/evaluation.md"
+import os, re, sys
+printed, paired = {}, {}
+for line in os.environ["OUT"].splitlines():
+    m = re.match(r"\| (\S+) +\| +(\d+) \|" + r" +([\d.]+) \|" * 6, line)
+    if m: printed[m.group(1)] = m.groups()[1:]
+    m = re.match(r"  (\S+) +better for +(\d+), worse for +(\d+), tied +(\d+)", line)
+    if m: paired[m.group(1)] = m.groups()[1:]
+doc, section = {}, None
+for line in open(sys.argv[1]):
+    if line.startswith("## "): section = line.split()[1]
+    if section != "1.": continue
+    m = re.match(r"\| `(\S+)` \| (\d+) \|" + r" ([\d.]+) \|" * 6 + r" (.*) \|$", line)
+    if m: doc.setdefault(m.group(1), m.groups()[1:])  # the first table: section 1
+bad = []
+for name, row in doc.items():
+    if name not in printed: bad.append(f"{name}: in the doc, not printed"); continue
+    if tuple(row[:7]) != printed[name]: bad.append(f"{name}: doc {row[:7]} printed {printed[name]}")
+    if name in paired:
+        b, w, t = paired[name]
+        if row[7] != f"{b} (worse {w}, tied {t})": bad.append(f"{name}: doc '{row[7]}' printed {paired[name]}")
+for name in printed:
+    if name not in doc: bad.append(f"{name}: printed, not in the doc")
+print("\n".join(bad) if bad else f"doc table matches: {len(doc)} predictors")
+sys.exit(1 if bad else 0)
+PY
+  ;;
+auto_place)
+  # A London photo with no annotation: synth places the FCPs with dlib and says so.
+  "$MIEN" detect "$face" -o "$work/probe.json" >/dev/null 2>&1 || skip "automatic landmarks unavailable (built without dlib?)"
+  london="$SHARED_DATA/london/images/001_neutral.jpg"
+  expect 0 "$MIEN" synth --face "$london" --emotion happy=1 -o "$work/out.png"
+  contains "placed the 30 FCPs automatically (dlib)"; contains "face 1 of 1"
+  [ -s "$work/out.png" ] || fail "no PNG written"
+  # The mouth moved, around the points dlib placed; the corners of the photo did not.
+  expect 0 "$MIEN" detect "$london" -o "$work/001.json"
+  expect 0 "$IMGDIFF" "$london" "$work/out.png" --around "$work/001.json" --points 18-29 --pad 4 --min-mean-diff 2
+  expect 0 "$IMGDIFF" "$london" "$work/out.png" --region 0,0,40,40 --max-diff 1
+  # The same points as `detect` gives: synth with them is the same image, bit for bit.
+  expect 0 "$MIEN" synth --face "$london" --fcp "$work/001.json" --emotion happy=1 -o "$work/out2.png"
+  expect 0 "$IMGDIFF" "$work/out.png" "$work/out2.png" --max-diff 0
+  expect 0 "$MIEN" overlay --face "$london" -o "$work/overlay.png"; contains "placed the 30 FCPs automatically"
+  # No face: a flat grey picture is refused, naming the photo.
+  convert -size 300x300 xc:gray50 "$work/blank.png" 2>/dev/null || skip "ImageMagick convert absent"
+  expect 1 "$MIEN" synth --face "$work/blank.png" --emotion happy=1 -o "$work/blank_out.png"
+  contains "blank.png: no face found"
+  [ ! -e "$work/blank_out.png" ] || fail "a refused synth left an output"
+  # Several faces: refused unless --face-index picks one (0 = the largest).
+  convert "$london" \( "$SHARED_DATA/london/images/002_neutral.jpg" -resize 80% \) -background gray50 +append "$work/two.png"
+  expect 1 "$MIEN" synth --face "$work/two.png" --emotion happy=1 -o "$work/two_out.png"
+  contains "2 faces found"; contains "--face-index"
+  expect 0 "$MIEN" synth --face "$work/two.png" --face-index 1 --emotion happy=1 -o "$work/two_out.png"
+  contains "face 2 of 2"
+  expect 1 "$MIEN" synth --face "$work/two.png" --face-index 2 -o "$work/two_out.png"; contains "only 2 face(s)"
+  expect 2 "$MIEN" synth --face "$london" --fcp "$work/001.json" --face-index 0 -o "$work/x.png"; contains "leave it out"
+  ;;
+batch_many)
+  # 20 London faces x 6 emotions from a CSV manifest (FCPs from the set's dlib rows),
+  # plus one corrupt photo: 120 written, 1 error row, exit 1, a progress bar on a terminal.
+  mkdir -p "$work/ann" "$work/out"
+  awk -F, -v dir="$work/ann" 'NR > 1 && $2 == "neutral" && $3 == "dlib" && n < 20 {
+      f = dir "/" $1 ".pts"; print "version: 1\nn_points: 30\n{" > f
+      for (i = 4; i < 64; i += 2) print $i, $(i+1) > f
+      print "}" > f; close(f); n++ }' "$SHARED_DATA/london/fcp30.csv"
+  [ "$(ls "$work/ann" | wc -l)" -eq 20 ] || fail "expected 20 annotations from fcp30.csv"
+  echo "face,annotation,emotion,output" > "$work/m.csv"
+  for a in "$work"/ann/*.pts; do
+    id=$(basename "$a" .pts)
+    for e in happy sad angry fear surprised disgusted; do
+      echo "$SHARED_DATA/london/images/${id}_neutral.jpg,ann/$id.pts,$e=1,out/${id}_$e.png" >> "$work/m.csv"
+    done
+  done
+  head -c 5000 "$SHARED_DATA/london/images/001_neutral.jpg" > "$work/corrupt.jpg"
+  echo "corrupt.jpg,ann/001.pts,happy=1,out/corrupt_happy.png" >> "$work/m.csv"
+  command -v script >/dev/null || skip "script (util-linux) absent: no terminal to show the bar on"
+  # script(1) gives the batch a terminal, so --progress auto draws the bar.
+  out=$(script -qec "'$MIEN' batch '$work/m.csv' --jobs 2" /dev/null 2>&1); got=$?
+  echo "\$ mien batch m.csv (on a pty) -> exit $got"
+  [ "$got" -eq 1 ] || fail "expected exit 1 (one failed row), got $got:"$'\n'"$out"
+  contains "[##############################] 121/121 100%"; contains "faces/s"
+  contains "corrupt.jpg"; contains "batch: 120 of 121 written, 1 failed, 21 face(s)"
+  grep -q $'\r' <<<"$out" || fail "no carriage return: the bar was not redrawn in place"
+  [ "$(ls "$work/out" | grep -c '\.png$')" -eq 120 ] || fail "expected 120 PNGs, got $(ls "$work/out" | wc -l)"
+  [ ! -e "$work/out/corrupt_happy.png" ] || fail "the corrupt row left an output"
+  ls -a "$work/out" | grep -q 'tmp' && fail "a temporary file was left: $(ls -a "$work/out" | grep tmp)"
+  # The rows are the pipeline's: row 001 x happy equals `mien synth` with the same points.
+  expect 0 "$MIEN" synth --face "$SHARED_DATA/london/images/001_neutral.jpg" --fcp "$work/ann/001.pts" --emotion happy=1 -o "$work/synth.png"
+  expect 0 "$IMGDIFF" "$work/synth.png" "$work/out/001_happy.png" --max-diff 0
+  # Without a terminal: plain lines, one per row, and the same summary.
+  rm -rf "$work/out"
+  expect 1 "$MIEN" batch "$work/m.csv"
+  contains "[121/121]"; contains "error: m.csv line 122"; contains "120 of 121 written"
+  grep -q $'\r' <<<"$out" && fail "a carriage return in plain-line progress"
+  true ;;
+batch_folder)
+  # A folder of faces x a list of emotions: FCPs beside a photo are used, the others
+  # are placed by dlib; a bad usage is refused before any work.
+  "$MIEN" detect "$face" -o "$work/probe.json" >/dev/null 2>&1 || skip "automatic landmarks unavailable"
+  mkdir -p "$work/faces"
+  cp "$face" "$fcp" "$work/faces/"
+  cp "$SHARED_DATA/london/images/004_neutral.jpg" "$SHARED_DATA/london/images/006_neutral.jpg" "$work/faces/"
+  expect 0 "$MIEN" batch --faces "$work/faces" --emotions 'happy=1;sad=0.5,fear=0.5;neutral' --out "$work/o" --progress lines
+  contains "9 of 9 written, 0 failed, 3 face(s)"
+  for f in astronaut_happy1 astronaut_sad0.5_fear0.5 astronaut_neutral 004_neutral_happy1 006_neutral_neutral; do
+    [ -s "$work/o/$f.png" ] || fail "missing $f.png: $(ls "$work/o")"
+  done
+  expect 0 "$IMGDIFF" "$face" "$work/o/astronaut_neutral.png" --max-diff 0
+  expect 2 "$MIEN" batch --faces "$work/faces" --out "$work/o"; contains "--emotions"
+  expect 2 "$MIEN" batch; contains "nothing to do"
+  expect 2 "$MIEN" batch --faces "$work/faces" --emotions 'joy=1' --out "$work/o"; contains "joy"
+  expect 1 "$MIEN" batch --faces "$work/no-such" --emotions happy=1 --out "$work/o"; contains "no-such"
+  echo "face,mood,output" > "$work/bad.csv"
+  expect 1 "$MIEN" batch "$work/bad.csv"; contains "bad.csv: line 1: unknown column 'mood'" ;;
+animate)
+  # 25 frames from neutral to happy: PNG frames need no ffmpeg; the first is the photo,
+  # the last is `mien synth --emotion happy=1`, exactly.
+  expect 0 "$MIEN" animate --emotion happy=1 --frames 25 -o "$work/frames"
+  [ "$(ls "$work/frames" | grep -c '^frame_0[0-9][0-9]\.png$')" -eq 25 ] || fail "expected 25 frames: $(ls "$work/frames")"
+  expect 0 "$MIEN" synth --emotion happy=1 -o "$work/happy.png"
+  expect 0 "$IMGDIFF" "$face" "$work/frames/frame_000.png" --max-diff 0
+  expect 0 "$IMGDIFF" "$work/happy.png" "$work/frames/frame_024.png" --max-diff 0
+  expect 2 "$MIEN" animate --emotion happy=1 --to sad=1 -o "$work/x.gif"; contains "exactly one of"
+  expect 2 "$MIEN" animate --emotion happy=1 --easing bounce -o "$work/x.gif"; contains "ease-in-out"
+  expect 2 "$MIEN" animate --emotion happy=1 -o "$work/x.avi"; contains "expected a .gif, a .mp4"
+  # Without ffmpeg: a clear message, nothing written.
+  expect 1 env MIEN_FFMPEG=/nonexistent/ffmpeg "$MIEN" animate --emotion happy=1 -o "$work/none.mp4"
+  contains "ffmpeg is not installed"
+  [ ! -e "$work/none.mp4" ] || fail "an MP4 was written without ffmpeg"
+  command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null || skip "ffmpeg absent: GIF and MP4 not tested"
+  frames_of() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$1"; }
+  expect 0 "$MIEN" animate --path 'neutral;happy=1;surprised=0.8' --frames 25 --fps 25 --easing ease-in-out -o "$work/a.mp4"
+  [ "$(frames_of "$work/a.mp4")" = 25 ] || fail "the MP4 has $(frames_of "$work/a.mp4") frames, not 25"
+  ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4" | grep -q "h264,512,512" \
+    || fail "not a 512x512 H.264 stream: $(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4")"
+  expect 0 "$MIEN" animate --from sad=1 --to happy=1 --frames 25 -o "$work/a.gif"
+  [ "$(frames_of "$work/a.gif")" = 25 ] || fail "the GIF has $(frames_of "$work/a.gif") frames, not 25"
+  ls -a "$work" | grep -q 'tmp' && fail "a temporary file was left: $(ls -a "$work")"
+  true ;;
+json_output)
+  # --json prints one JSON document on stdout (messages stay on stderr) for scripts.
+  parse() { python3 -c 'import json,sys; d=json.load(sys.stdin); exec(sys.argv[1])' "$1"; }
+  json=$("$MIEN" synth --emotion happy=1 -o "$work/h.png" --json 2>/dev/null) || fail "synth --json failed"
+  parse 'assert d["command"]=="synth" and d["width"]==512 and d["emotion"]["happy"]==1 and len(d["points"])==30, d' <<<"$json" \
+    || fail "synth --json: $json"
+  json=$("$MIEN" eval --folds 5 --predictors none,paper --json 2>/dev/null) || fail "eval --json failed"
+  parse 'p={x["name"]:x for x in d["predictors"]}; assert d["subjects"]==69 and abs(p["none"]["mouth"]-0.1212)<6e-5 and p["none"]["paired_with_paper"]["worse"]>0, d' <<<"$json" \
+    || fail "eval --json: $json"
+  if "$MIEN" detect "$face" -o "$work/probe.json" >/dev/null 2>&1; then
+    json=$("$MIEN" detect "$face" --json 2>/dev/null) || fail "detect --json failed"
+    parse 'assert d["placement"]["faces_found"]==1 and len(d["fcp30"])==30 and len(d["ibug68"])==68 and d["output"] is None, d' <<<"$json" \
+      || fail "detect --json: $json"
   else
-    echo "note: data/ absent, eval on the London set was not run"
-  fi ;;
+    echo "note: built without dlib, detect --json not run"
+  fi
+  mkdir -p "$work/faces"; cp "$face" "$work/faces/a.png"; cp "$fcp" "$work/faces/a.fcp.json"
+  json=$("$MIEN" batch --faces "$work/faces" --emotions 'happy=1;sad=1' --out "$work/o" --json 2>/dev/null) || fail "batch --json failed"
+  parse 'assert d["written"]==2 and d["failed"]==0 and d["rows"][1]["output"].endswith("a_sad1.png") and d["rows"][0]["fcp_source"]=="file" and d["faces_per_second"]>0, d' <<<"$json" \
+    || fail "batch --json: $json"
+  json=$("$MIEN" animate --emotion happy=1 --frames 3 -o "$work/f" --json 2>/dev/null) || fail "animate --json failed"
+  parse 'assert d["frames"]==3 and d["frame_emotions"][1]["happy"]==0.5, d' <<<"$json" || fail "animate --json: $json"
+  ;;
 teach_steps)
   # The Teach view headless (OSMesa): the network step of RBN1, a 1280x800 PNG, and
   # a figure that depends on the model (RBN1's network step differs from additive's).

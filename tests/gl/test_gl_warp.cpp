@@ -142,7 +142,7 @@ TEST_CASE("GL warp matches the CPU warper on the bundled face") {
   auto image_path = mien::test::assets() / "faces" / "astronaut.png";
   auto annotation_path = mien::test::assets() / "faces" / "astronaut.fcp.json";
   if (!std::filesystem::exists(image_path) || !std::filesystem::exists(annotation_path)) {
-    MESSAGE("SKIPPED: bundled face " << image_path.string() << " is absent");
+    FAIL_CHECK("bundled face " << image_path.string() << " is absent: the assets are part of the repository");
     return;
   }
   Image source = load_image(image_path);

@@ -1,0 +1,67 @@
+#include "cli/auto_place.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cli/args.h"
+#include "detect/landmark_detector.h"
+#include "mien/error.h"
+
+namespace mien::cli {
+
+namespace {
+double area(const detect::DetectedFace& f) { return (f.right - f.left) * (f.bottom - f.top); }
+}  // namespace
+
+AutoPlacement place_fcps(const Image& image, const std::string& image_path, std::optional<int> face_index) {
+  if (!detect::detection_available())
+    throw Error(image_path + ": no FCPs given (--fcp) and automatic landmarks are not available in this build "
+                             "(needs libdlib-dev and libdlib-data)");
+  auto faces = detect::detect_faces(image);
+  if (faces.empty())
+    throw FileError(image_path, "no face found by the automatic landmarks (dlib); give the face's FCPs with --fcp");
+  // Numbered by size, largest first: the order a person reading the photo would expect.
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return area(a) > area(b); });
+  const int found = static_cast<int>(faces.size());
+  if (!face_index && found > 1) {
+    std::string sizes;
+    for (int i = 0; i < found; ++i) {
+      const auto& f = faces[static_cast<std::size_t>(i)];
+      char item[96];
+      std::snprintf(item, sizeof item, "%s%d: %.0fx%.0f px at %.0f,%.0f", i ? "; " : "", i, f.right - f.left,
+                    f.bottom - f.top, f.left, f.top);
+      sizes += item;
+    }
+    throw FileError(image_path, std::to_string(found) + " faces found (" + sizes +
+                                    "): pick one with --face-index K (0 = the largest)");
+  }
+  const int index = face_index.value_or(0);
+  if (index >= found)
+    throw FileError(image_path, "--face-index " + std::to_string(index) + ": only " + std::to_string(found) +
+                                    " face(s) found (indices 0 to " + std::to_string(found - 1) + ")");
+  const auto& f = faces[static_cast<std::size_t>(index)];
+  AutoPlacement out;
+  out.fcp30 = f.fcp30;
+  out.ibug68 = f.ibug68;
+  out.face_index = index;
+  out.faces_found = found;
+  out.left = f.left, out.top = f.top, out.right = f.right, out.bottom = f.bottom;
+  out.score = f.score;
+  return out;
+}
+
+std::optional<int> face_index_option(const ArgParser& parser) {
+  if (!parser.has("face-index")) return std::nullopt;
+  const int k = parser.int_value("face-index", 0);
+  if (k < 0) throw UsageError("--face-index: expected 0 or more (0 = the largest face)");
+  return k;
+}
+
+std::string describe_placement(const AutoPlacement& p, const std::string& image_path) {
+  char text[256];
+  std::snprintf(text, sizeof text, "face %d of %d, box %.0f,%.0f-%.0f,%.0f, confidence %.2f", p.face_index + 1,
+                p.faces_found, p.left, p.top, p.right, p.bottom, p.score);
+  return "placed the 30 FCPs automatically (dlib) on " + image_path + ": " + text;
+}
+
+}  // namespace mien::cli
