@@ -13,7 +13,7 @@
 #include "cli/common.h"
 #include "cli/json_output.h"
 #include "cli/progress.h"
-#include "cli/video_encoder.h"
+#include "mien/video_encoder.h"
 #include "mien/animation.h"
 #include "mien/batch_manifest.h"
 #include "mien/emotion.h"

@@ -8,7 +8,7 @@
 
 #include <imgui.h>
 
-#include "cli/video_encoder.h"
+#include "mien/video_encoder.h"
 #include "mien/defaults.h"
 #include "mien/error.h"
 #include "mien/paths.h"
@@ -71,7 +71,7 @@ Shape load_schematic() {
 App::App(AppOptions options, double start) : layout(options.layout_file) {
   state.options = std::move(options);
   state.schema = &Schema::fcp30();
-  ffmpeg_available = cli::find_ffmpeg().has_value();
+  ffmpeg_available = find_ffmpeg().has_value();
   state.schematic = load_schematic();
   register_commands();
 

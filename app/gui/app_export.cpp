@@ -1,12 +1,12 @@
 // App: export of the Mix view's frame (PNG) and of an animation from the neutral face to
 // the sliders (a PNG sequence, then a GIF and an MP4 by ffmpeg, run through an argv).
-// The frame maths (mien/animation.h) and the ffmpeg runner (cli/video_encoder.h) are
+// The frame maths (mien/animation.h) and the ffmpeg runner (mien/video_encoder.h) are
 // the ones `mien animate` uses.
 #include <algorithm>
 #include <cstdio>
 
 #include "gui/app.h"
-#include "cli/video_encoder.h"
+#include "mien/video_encoder.h"
 #include "mien/animation.h"
 #include "mien/error.h"
 
@@ -46,7 +46,7 @@ void App::export_animation(const fs::path& folder) {
       const std::string pattern = (folder / "frame_%03d.png").string();
       for (const char* name : {"animation.gif", "animation.mp4"}) {
         try {
-          cli::encode_video(pattern, 25.0, folder / name);  // atomic; ffmpeg's message on failure
+          encode_video(pattern, 25.0, folder / name);  // atomic; ffmpeg's message on failure
           done += std::string(", ") + name;
         } catch (const Error& e) {
           done += std::string(" (") + e.what() + ")";

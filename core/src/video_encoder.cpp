@@ -1,4 +1,4 @@
-#include "cli/video_encoder.h"
+#include "mien/video_encoder.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -17,7 +17,7 @@ extern char** environ;
 
 namespace fs = std::filesystem;
 
-namespace mien::cli {
+namespace mien {
 namespace {
 
 bool executable(const fs::path& p) {
@@ -124,4 +124,4 @@ void encode_video(const std::string& frame_pattern, double fps, const fs::path& 
   }
 }
 
-}  // namespace mien::cli
+}  // namespace mien

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace mien::cli {
+namespace mien {
 
 /// The ffmpeg to run: $MIEN_FFMPEG when set (a path, or a name searched on PATH), else
 /// "ffmpeg" on PATH; nullopt when it cannot be found or is not executable.
@@ -34,4 +34,4 @@ ProcessResult run_process(const std::vector<std::string>& argv);
 /// or is absent.
 void encode_video(const std::string& frame_pattern, double fps, const std::filesystem::path& output);
 
-}  // namespace mien::cli
+}  // namespace mien
