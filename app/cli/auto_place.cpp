@@ -1,6 +1,7 @@
 #include "cli/auto_place.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "cli/args.h"
@@ -42,6 +43,16 @@ AutoPlacement place_fcps(const Image& image, const std::string& image_path, std:
   const auto& f = faces[static_cast<std::size_t>(index)];
   AutoPlacement out;
   out.fcp30 = f.fcp30;
+  // dlib puts the inner lips of a closed mouth on the same pixel; coincident points
+  // would collapse a mesh triangle (check_distinct_points refuses them). Parting each
+  // such pair by half a pixel, the lower-index point (the upper inner lip in FCP30)
+  // up, keeps the closed mouth closed to the eye and the mesh valid.
+  for (std::size_t i = 0; i < out.fcp30.size(); ++i)
+    for (std::size_t j = i + 1; j < out.fcp30.size(); ++j)
+      if (std::abs(out.fcp30[i].x - out.fcp30[j].x) < 1e-6 && std::abs(out.fcp30[i].y - out.fcp30[j].y) < 1e-6) {
+        out.fcp30[i].y -= 0.25;
+        out.fcp30[j].y += 0.25;
+      }
   out.ibug68 = f.ibug68;
   out.face_index = index;
   out.faces_found = found;
