@@ -289,10 +289,11 @@ batch_folder)
   cp "$SHARED_DATA/london/images/004_neutral.jpg" "$SHARED_DATA/london/images/006_neutral.jpg" "$work/faces/"
   expect 0 "$MIEN" batch --faces "$work/faces" --emotions 'happy=1;sad=0.5,fear=0.5;neutral' --out "$work/o" --progress lines
   contains "9 of 9 written, 0 failed, 3 face(s)"
-  for f in astronaut_happy1 astronaut_sad0.5_fear0.5 astronaut_neutral 004_neutral_happy1 006_neutral_neutral; do
+  stem=$(basename "$face"); stem=${stem%.*}
+  for f in ${stem}_happy1 ${stem}_sad0.5_fear0.5 ${stem}_neutral 004_neutral_happy1 006_neutral_neutral; do
     [ -s "$work/o/$f.png" ] || fail "missing $f.png: $(ls "$work/o")"
   done
-  expect 0 "$IMGDIFF" "$face" "$work/o/astronaut_neutral.png" --max-diff 0
+  expect 0 "$IMGDIFF" "$face" "$work/o/${stem}_neutral.png" --max-diff 0
   expect 2 "$MIEN" batch --faces "$work/faces" --out "$work/o"; contains "--emotions"
   expect 2 "$MIEN" batch; contains "nothing to do"
   expect 2 "$MIEN" batch --faces "$work/faces" --emotions 'joy=1' --out "$work/o"; contains "joy"
@@ -318,8 +319,10 @@ animate)
   frames_of() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$1"; }
   expect 0 "$MIEN" animate --path 'neutral;happy=1;surprised=0.8' --frames 25 --fps 25 --easing ease-in-out -o "$work/a.mp4"
   [ "$(frames_of "$work/a.mp4")" = 25 ] || fail "the MP4 has $(frames_of "$work/a.mp4") frames, not 25"
-  ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4" | grep -q "h264,512,512" \
-    || fail "not a 512x512 H.264 stream: $(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4")"
+  # H.264 wants even sides: the bundled face's, rounded down to even.
+  sides=$("$MIEN" synth -o "$work/n.png" --json 2>/dev/null | python3 -c 'import json,sys; d=json.load(sys.stdin); print(f"{d[\"width\"]//2*2},{d[\"height\"]//2*2}")')
+  ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4" | grep -q "h264,$sides" \
+    || fail "not a $sides H.264 stream: $(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4")"
   expect 0 "$MIEN" animate --from sad=1 --to happy=1 --frames 25 -o "$work/a.gif"
   [ "$(frames_of "$work/a.gif")" = 25 ] || fail "the GIF has $(frames_of "$work/a.gif") frames, not 25"
   ls -a "$work" | grep -q 'tmp' && fail "a temporary file was left: $(ls -a "$work")"
@@ -328,7 +331,7 @@ json_output)
   # --json prints one JSON document on stdout (messages stay on stderr) for scripts.
   parse() { python3 -c 'import json,sys; d=json.load(sys.stdin); exec(sys.argv[1])' "$1"; }
   json=$("$MIEN" synth --emotion happy=1 -o "$work/h.png" --json 2>/dev/null) || fail "synth --json failed"
-  parse 'assert d["command"]=="synth" and d["width"]==512 and d["emotion"]["happy"]==1 and len(d["points"])==30, d' <<<"$json" \
+  parse 'assert d["command"]=="synth" and d["width"]>0 and d["height"]>0 and d["emotion"]["happy"]==1 and len(d["points"])==30, d' <<<"$json" \
     || fail "synth --json: $json"
   json=$("$MIEN" eval --folds 5 --predictors none,paper --json 2>/dev/null) || fail "eval --json failed"
   parse 'p={x["name"]:x for x in d["predictors"]}; assert d["subjects"]==69 and abs(p["none"]["mouth"]-0.1212)<6e-5 and p["none"]["paired_with_paper"]["worse"]>0, d' <<<"$json" \
@@ -340,7 +343,7 @@ json_output)
   else
     echo "note: built without dlib, detect --json not run"
   fi
-  mkdir -p "$work/faces"; cp "$face" "$work/faces/a.png"; cp "$fcp" "$work/faces/a.fcp.json"
+  mkdir -p "$work/faces"; cp "$face" "$work/faces/a.${face##*.}"; cp "$fcp" "$work/faces/a.fcp.json"
   json=$("$MIEN" batch --faces "$work/faces" --emotions 'happy=1;sad=1' --out "$work/o" --json 2>/dev/null) || fail "batch --json failed"
   parse 'assert d["written"]==2 and d["failed"]==0 and d["rows"][1]["output"].endswith("a_sad1.png") and d["rows"][0]["fcp_source"]=="file" and d["faces_per_second"]>0, d' <<<"$json" \
     || fail "batch --json: $json"
