@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mien/error.h"
+#include "mien/schema.h"
 
 namespace mien {
 
@@ -20,10 +21,26 @@ void check_points_fit(const Shape& points, const Image& image, const std::string
   }
 }
 
+namespace {
+
+// A closed mouth puts the inner lip points on one line, and an annotator (or dlib) may
+// click the upper and lower inner lip on the same pixel: the face mesh separates such
+// points for its triangulation and the rig gives both lips the same neutral point
+// (mesh.h, synthesis.h), so they are a face, not a torn mesh.
+bool may_touch(const Shape& points, std::size_t i, std::size_t j) {
+  const Schema& schema = Schema::fcp30();
+  if (points.size() != schema.size()) return false;
+  const auto inner_lip = [&](std::size_t k) { return schema.point(k).name.rfind("lip.inner.", 0) == 0; };
+  return inner_lip(i) && inner_lip(j);
+}
+
+}  // namespace
+
 void check_distinct_points(const Shape& points, const std::string& points_path) {
   for (std::size_t i = 0; i < points.size(); ++i)
     for (std::size_t j = i + 1; j < points.size(); ++j)
-      if (std::abs(points[i].x - points[j].x) < 1e-6 && std::abs(points[i].y - points[j].y) < 1e-6)
+      if (std::abs(points[i].x - points[j].x) < 1e-6 && std::abs(points[i].y - points[j].y) < 1e-6 &&
+          !may_touch(points, i, j))
         throw FileError(points_path, "points " + std::to_string(i) + " and " + std::to_string(j) +
                                          " coincide: a mesh over them would tear the image");
 }

@@ -6,6 +6,7 @@
 
 #include "mien/error.h"
 #include "mien/point_checks.h"
+#include "core/synthetic_face.h"
 
 using namespace mien;
 
@@ -29,4 +30,20 @@ TEST_CASE("check_distinct_points: two points closer than 1e-6 px are named, both
   CHECK_NOTHROW(check_distinct_points({{1, 1}, {1, 1.00001}, {2, 2}}, "a.pts"));
   CHECK_THROWS_WITH_AS((check_distinct_points({{1, 1}, {5, 5}, {1 + 1e-7, 1}}, "a.pts")),
                        "a.pts: points 0 and 2 coincide: a mesh over them would tear the image", FileError);
+}
+
+TEST_CASE("check_distinct_points: a closed mouth's inner lip points may touch, nothing else on a face") {
+  // London 008's dlib points put lip.inner.upper (27) and lip.inner.lower (29) on one
+  // pixel: a closed mouth, which the mesh and the rig handle.
+  Shape face = test::neutral_face(400, 400);
+  face[29] = face[27];
+  CHECK_NOTHROW(check_distinct_points(face, "008.json"));
+  face[28] = face[27];
+  CHECK_NOTHROW(check_distinct_points(face, "008.json"));
+  // An eye corner on a brow point is still an annotation error.
+  face[12] = face[4];
+  CHECK_THROWS_WITH_AS(check_distinct_points(face, "bad.json"),
+                       "bad.json: points 4 and 12 coincide: a mesh over them would tear the image", FileError);
+  // A bare point set (not 30 points) has no lips: every pair is checked.
+  CHECK_THROWS_AS((check_distinct_points({{1, 1}, {1, 1}}, "b.pts")), FileError);
 }

@@ -23,6 +23,7 @@ void check_points_fit(const Shape& points, const Image& image, const std::string
 
 /// FileError naming `points_path` and both indices when two points coincide (within
 /// 1e-6 px): a mesh over them would have a collapsed triangle and tear the image.
+/// On an FCP30 face the inner lip points (lip.inner.*) may touch: a closed mouth.
 void check_distinct_points(const Shape& points, const std::string& points_path);
 
 }  // namespace mien
