@@ -13,6 +13,7 @@
 #include "gui/teach_charts.h"
 #include "gui/teach_fonts.h"
 #include "mien/paths.h"
+#include "mien/synthesis.h"
 
 namespace mien::gui {
 
@@ -48,6 +49,17 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
   const FaceRig& r = rig(in);
   warp_->set_mesh(r.mesh.vertices, r.mesh.triangles);
   warp_->set_destination(moved ? *moved : r.mesh.vertices);
+  // The mouth interior as in Mix: an opened mouth shows a cavity and teeth, not lip
+  // skin stretched across the gap. The teach rig is the paper's triangle mesh, whose
+  // first vertices are the FCPs, so the synthesized points can be read off `moved`.
+  ImageLayer mouth;
+  if (moved && r.mesh.landmark_count == r.neutral.size() && moved->size() >= r.neutral.size()) {
+    SynthesizedFace face;
+    face.points.assign(moved->begin(), moved->begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
+    face.moved = *moved;
+    mouth = mouth_interior_layer(*in.photo, r, face);
+  }
+  warp_->set_layer(mouth);
   warp_->render();
   ImagePanel& panel = panels_[id];
   ImGui::SetCursorScreenPos(min);
