@@ -18,14 +18,6 @@ bool properly_cross(Vec2 p, Vec2 q, Vec2 r, Vec2 s) {
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
-bool has_edge(const std::vector<Triangle>& tris, int u, int w) {
-  for (const Triangle& t : tris)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
-      if ((a == u && b == w) || (a == w && b == u)) return true;
-    }
-  return false;
-}
 
 /// Same winding as `like` (the sign of orient), swapping two vertices if needed.
 Triangle oriented(const std::vector<Vec2>& p, Triangle t, double like) {
@@ -64,6 +56,15 @@ bool flip_one_crossing(const std::vector<Vec2>& p, std::vector<Triangle>& tris, 
 }
 
 }  // namespace
+
+bool has_edge(const std::vector<Triangle>& tris, int u, int w) {
+  for (const Triangle& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      if ((a == u && b == w) || (a == w && b == u)) return true;
+    }
+  return false;
+}
 
 void recover_edges(const std::vector<Vec2>& points, std::vector<Triangle>& triangles,
                    const std::vector<std::pair<int, int>>& edges) {

@@ -17,4 +17,7 @@ namespace mien::detail {
 void recover_edges(const std::vector<Vec2>& points, std::vector<Triangle>& triangles,
                    const std::vector<std::pair<int, int>>& edges);
 
+/// True when some triangle of `tris` has the edge u-w (either direction).
+bool has_edge(const std::vector<Triangle>& tris, int u, int w);
+
 }  // namespace mien::detail

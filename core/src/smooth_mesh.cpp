@@ -52,15 +52,6 @@ Triangle counter_clockwise(const std::vector<Vec2>& v, Triangle t) {
   return t;
 }
 
-bool has_edge(const std::vector<Triangle>& tris, int u, int w) {
-  for (const Triangle& t : tris)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
-      if ((a == u && b == w) || (a == w && b == u)) return true;
-    }
-  return false;
-}
-
 }  // namespace
 
 void build_dense_mesh(SmoothWarpRig& rig, Mesh& mesh) {
