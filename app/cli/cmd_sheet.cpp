@@ -100,6 +100,7 @@ int cmd_sheet(const Args& args) {
       .option("tile", "PX", "tile side in pixels (default 192)")
       .option("backend", "cpu|gl", "warp on the CPU (default) or the GPU")
       .option("warp", "triangles|smooth", warp_option_help())
+      .flag("no-texture", texture_option_help())
       .flag("points", "mark the synthesized FCPs on each tile")
       .option("output", "OUT.png", "the PNG to write", "o")
       .epilog("Example: mien sheet --model assets/models/additive.json -o docs/figures/sheet_additive.png");

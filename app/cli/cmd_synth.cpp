@@ -28,6 +28,7 @@ int cmd_synth(const Args& args) {
       .option("emotion", "E", "slider values, e.g. happy=0.8,sad=0.2 or six numbers (default: all zero = neutral)")
       .option("backend", "cpu|gl", "warp on the CPU (default: exact, no context to create) or on the GPU through OSMesa")
       .option("warp", "triangles|smooth", warp_option_help())
+      .flag("no-texture", texture_option_help())
       .option("output", "OUT.png", "the PNG to write", "o")
       .option("points-out", "PTS", "also write the synthesized FCPs in image pixels (.json, .pts or .tem)")
       .epilog("Examples:\n  mien synth --emotion happy=1 -o happy.png\n"

@@ -19,6 +19,11 @@ std::string warp_option_help() {
          "(default: " + std::string(warp_mode_name(kDefaultWarpMode)) + ")";
 }
 
+std::string texture_option_help() {
+  return "leave out the expression texture (the folds and wrinkles drawn over the warp: frown and forehead "
+         "lines, nose wrinkles, nasolabial folds, crow's feet); the warp and the mouth interior only";
+}
+
 SynthesisOptions synthesis_options(const ArgParser& parser) {
   SynthesisOptions options;
   try {
@@ -26,6 +31,7 @@ SynthesisOptions synthesis_options(const ArgParser& parser) {
   } catch (const UsageError& e) {
     throw UsageError(std::string("--warp: ") + e.what());
   }
+  options.expression_texture = !parser.has("no-texture");
   return options;
 }
 
@@ -67,7 +73,7 @@ Image warp_on(Backend backend, const Image& source, const std::vector<Vec2>& fro
 Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const SynthesizedFace& face,
                 Backend* used) {
   return warp_with_layer(backend, photo, rig.mesh.vertices, face.moved, rig.mesh.triangles,
-                         mouth_interior_layer(photo, rig, face), used);
+                         overlay_layer(photo, rig, face), used);
 }
 
 FaceFiles face_files(const ArgParser& parser) {

@@ -57,8 +57,11 @@ NeutralFace load_neutral_face(const ArgParser& parser, int channels = 0);
 /// The --warp option's help text, shared by every command that warps a face.
 std::string warp_option_help();
 
-/// --warp triangles|smooth (default kDefaultWarpMode), as SynthesisOptions;
-/// UsageError naming the option for anything else.
+/// The --no-texture flag's help text (synth, sheet).
+std::string texture_option_help();
+
+/// --warp triangles|smooth (default kDefaultWarpMode) and --no-texture, as
+/// SynthesisOptions; UsageError naming the option for anything else.
 SynthesisOptions synthesis_options(const ArgParser& parser);
 
 /// "cpu" | "gl"; UsageError otherwise.

@@ -76,6 +76,7 @@ struct MixSettings {
   bool show_foldovers = true;
   /// The paper's triangle warp or the smooth field (synthesis.h).
   WarpMode warp = kDefaultWarpMode;
+  bool expression_texture = true;  ///< the folds and wrinkles over the warp (expression_texture.h)
   // Animation from neutral to the slider state.
   bool playing = false;
   double play_seconds = 1.5;

@@ -57,7 +57,7 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
     }
     face_ = synthesize_face(rig_, *model.model, emotion);
     renderer.set_destination(face_.moved);
-    renderer.set_layer(mouth_interior_layer(face.image, rig_, face_));
+    renderer.set_layer(overlay_layer(face.image, rig_, face_));
     renderer.render();
     if (finish) renderer.finish();
   } catch (const std::exception& e) {

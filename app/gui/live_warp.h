@@ -34,6 +34,11 @@ class LiveWarp {
     options_.warp = mode;
   }
   WarpMode warp_mode() const { return options_.warp; }
+  /// Whether the expression texture is drawn; a change rebuilds the rig.
+  void set_expression_texture(bool on) {
+    if (on != options_.expression_texture) mesh_valid_ = false;
+    options_.expression_texture = on;
+  }
 
   /// Forces a rebuild on the next update (e.g. a new GL renderer).
   void invalidate() { valid_ = false; image_revision_ = -1; }

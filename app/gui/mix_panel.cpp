@@ -76,6 +76,9 @@ void MixPanel::draw_side(App& app) {
     ImGui::RadioButton("smooth", &warp, 1);
     app.layout.item("mix.warp.smooth");
     s.mix.warp = warp == 1 ? WarpMode::smooth : WarpMode::triangles;
+    // The folds and wrinkles an expression makes in the skin, drawn over the warp.
+    ImGui::Checkbox("wrinkles", &s.mix.expression_texture);
+    app.layout.item("mix.texture");
   }
   if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::Button("Frame as PNG...")) app.commands.run("mix.export-frame");
@@ -102,6 +105,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
   }
   const EmotionVector emotion = shown_emotion(app);
   app.live.set_warp_mode(s.mix.warp);
+  app.live.set_expression_texture(s.mix.expression_texture);
   const bool ok = app.live.update(app.warp_renderer(), s.face, s.edit.points, s.model, emotion, s.options.stats);
   const int w = s.face.image.width, h = s.face.image.height;
   const float label_h = ImGui::GetTextLineHeightWithSpacing();

@@ -57,7 +57,7 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
     SynthesizedFace face;
     face.points.assign(moved->begin(), moved->begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
     face.moved = *moved;
-    mouth = mouth_interior_layer(*in.photo, r, face);
+    mouth = overlay_layer(*in.photo, r, face);
   }
   warp_->set_layer(mouth);
   warp_->render();

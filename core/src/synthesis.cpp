@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mien/error.h"
+#include "mien/expression_texture.h"
 #include "mien/fold_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
@@ -73,6 +74,42 @@ ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, 
   return draw_mouth_interior(neutral_photo, rig, face.points);
 }
 
+ImageLayer expression_texture_layer(const FaceRig& rig, const SynthesizedFace& face) {
+  if (!rig.options.expression_texture) return {};
+  return draw_expression_texture(rig, face.points);
+}
+
+ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above) {
+  if (above.empty()) return below;
+  if (below.empty()) return above;
+  const int x0 = std::min(below.x, above.x), y0 = std::min(below.y, above.y);
+  const int x1 = std::max(below.x + below.rgba.width, above.x + above.rgba.width);
+  const int y1 = std::max(below.y + below.rgba.height, above.y + above.rgba.height);
+  ImageLayer out{Image(x1 - x0, y1 - y0, 4, 0), x0, y0};
+  const auto pixel = [](const ImageLayer& l, int x, int y, int c) -> int {
+    const int lx = x - l.x, ly = y - l.y;
+    if (lx < 0 || ly < 0 || lx >= l.rgba.width || ly >= l.rgba.height) return 0;
+    return l.rgba.at(lx, ly, c);
+  };
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const int ab = pixel(below, x, y, 3), aa = pixel(above, x, y, 3);
+      if (ab == 0 && aa == 0) continue;
+      // Straight-alpha "over": a = aa + ab (1 - aa), c = (ca aa + cb ab (1 - aa)) / a.
+      const double fa = aa / 255.0, fb = ab / 255.0 * (1.0 - aa / 255.0);
+      const double a = fa + fb;
+      for (int c = 0; c < 3; ++c)
+        out.rgba.at(x - x0, y - y0, c) = static_cast<std::uint8_t>(
+            std::lround((pixel(above, x, y, c) * fa + pixel(below, x, y, c) * fb) / a));
+      out.rgba.at(x - x0, y - y0, 3) = static_cast<std::uint8_t>(std::lround(a * 255.0));
+    }
+  return out;
+}
+
+ImageLayer overlay_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
+  return stack_layers(expression_texture_layer(rig, face), mouth_interior_layer(neutral_photo, rig, face));
+}
+
 namespace {
 
 /// x * y / 255 rounded to nearest, exactly (x, y in 0..255).
@@ -122,7 +159,7 @@ void composite_layer(Image& destination, const ImageLayer& layer) {
 Image render_face(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face,
                   const WarpOptions& options) {
   Image out = warp_image(neutral_photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, options);
-  composite_layer(out, mouth_interior_layer(neutral_photo, rig, face));
+  composite_layer(out, overlay_layer(neutral_photo, rig, face));
   return out;
 }
 

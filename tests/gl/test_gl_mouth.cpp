@@ -1,5 +1,6 @@
-// The mouth-interior layer on the GPU (WarpRenderer::set_layer, warp_image_headless
-// with a layer) against the CPU's render_face (warp + composite_layer).
+// The layer over the warp (overlay_layer: the expression texture with the mouth interior
+// over it) on the GPU (WarpRenderer::set_layer, warp_image_headless with a layer)
+// against the CPU's render_face (warp + composite_layer).
 //
 // Tolerances and why: the warp's parity bar (test_gl_warp.cpp: >= 99.9% of warped
 // pixels within 1 level, none over 2), now with the layer's pixels included and also
@@ -163,7 +164,7 @@ TEST_CASE("GL mouth interior matches the CPU on London faces (surprised, fear, h
         ++folded;
         continue;
       }
-      const ImageLayer layer = mouth_interior_layer(photo, rig, face);
+      const ImageLayer layer = overlay_layer(photo, rig, face);
       with_layer += !layer.empty();
       const Image cpu = render_face(photo, rig, face);
       const Image gpu = warp_image_headless(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, layer);
@@ -193,6 +194,52 @@ TEST_CASE("GL mouth interior matches the CPU on London faces (surprised, fear, h
   }
 }
 
+TEST_CASE("GL expression texture matches the CPU on London faces (every emotion at 1)") {
+  auto data = MIEN_REQUIRE_SHARED_DATA();
+  if (!data) return;
+  test::context();
+  const FaceSet london = FaceSet::load(*data / "london");
+  const auto model = load_model(asset_path(kDefaultModel));
+  const auto pairs = london.pairs("dlib");
+  REQUIRE(pairs.size() == 69);
+  for (std::size_t e = 0; e < kEmotionCount; ++e) {
+    EmotionVector emotion{};
+    emotion[e] = 1.0;
+    LayerParity total;
+    int worst = 0;
+    std::size_t faces = 0;
+    // Every sixth subject: 12 faces per emotion.
+    for (std::size_t k = 0; k < pairs.size(); k += 6) {
+      const FacePair& pair = pairs[k];
+      const Image photo = load_image(london.image_path(*pair.neutral));
+      const FaceRig rig = build_face_rig(pair.neutral->points, photo.width, photo.height);
+      const SynthesizedFace face = synthesize_face(rig, *model, emotion);
+      REQUIRE(face.foldovers.empty());  // test_plausible_range: none on any London face
+      const ImageLayer texture = expression_texture_layer(rig, face);
+      REQUIRE_FALSE(texture.empty());
+      const ImageLayer layer = overlay_layer(photo, rig, face);
+      const Image cpu = render_face(photo, rig, face);
+      const Image gpu = warp_image_headless(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, layer);
+      const test::Parity p = test::measure_parity(gpu, cpu, rig.mesh.vertices, face.moved, rig.mesh.triangles);
+      const LayerParity m = measure_layer(gpu, cpu, layer_mask(texture, photo.width, photo.height));
+      INFO(kEmotionNames[e] << ", subject " << pair.neutral->subject << ": texture " << m.pixels
+                            << " px, within 1: " << m.percent() << "%, max " << m.max_difference);
+      CHECK(p.percent_within_one() >= kMinPercentWithinOne);
+      CHECK(p.max_difference <= kMaxDifference);
+      CHECK(m.max_difference <= kMaxDifference);
+      total.pixels += m.pixels;
+      total.within_one += m.within_one;
+      worst = std::max({worst, p.max_difference, m.max_difference});
+      ++faces;
+    }
+    CHECK(faces == 12);
+    CHECK(total.pixels > 12 * 500);  // the texture really draws on every face
+    CHECK(total.percent() >= kMinPercentWithinOne);
+    MESSAGE(std::setprecision(6) << kEmotionNames[e] << "=1: texture pixels " << total.pixels << " on " << faces
+                                 << " faces, within 1 level " << total.percent() << "%; max difference " << worst);
+  }
+}
+
 TEST_CASE("GL mouth interior matches the CPU on the astronaut, colour and grey") {
   test::context();
   for (int channels : {3, 1}) {
@@ -201,7 +248,7 @@ TEST_CASE("GL mouth interior matches the CPU on the astronaut, colour and grey")
     const Shape neutral = read_annotation(asset_path("faces/astronaut.fcp.json")).points;
     const FaceRig rig = build_face_rig(neutral, photo.width, photo.height);
     const SynthesizedFace face = deform_face(rig, mien::test::open_jaw(neutral, 0.25));
-    const ImageLayer layer = mouth_interior_layer(photo, rig, face);
+    const ImageLayer layer = overlay_layer(photo, rig, face);
     REQUIRE_FALSE(layer.empty());
     const Image cpu = render_face(photo, rig, face);
     const Image gpu = warp_image_headless(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, layer);

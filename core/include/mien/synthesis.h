@@ -13,9 +13,10 @@
 // in pixels, so the GL renderer draws the same triangles (app/gl) and tests can
 // inspect every step.
 //
-// The mouth interior (what shows between lips that part further than in the photo) is
-// a separate RGBA layer in destination pixels, composited over the warped photo, so
-// the CPU and the GPU paths draw the same layer.
+// The mouth interior (what shows between lips that part further than in the photo) and
+// the expression texture (the folds an expression makes in the skin) are RGBA layers in
+// destination pixels, stacked into one (overlay_layer) and composited over the warped
+// photo, so the CPU and the GPU paths draw the same layer.
 
 #include <memory>
 #include <string>
@@ -54,6 +55,8 @@ struct SynthesisOptions {
   WarpMode warp = kDefaultWarpMode;
   /// Draw a mouth interior where the lips part further than in the neutral photo.
   bool mouth_interior = true;
+  /// Draw the expression's folds and wrinkles (expression_texture.h) over the warp.
+  bool expression_texture = true;
 };
 
 struct SmoothWarpRig;  // smooth_warp.h: the smooth mode's precomputed field
@@ -106,13 +109,25 @@ struct ImageLayer {
 /// the rig's options disable it or the lips part no further than in the photo.
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
+/// The folds and wrinkles of this expression (expression_texture.h): empty when the
+/// rig's options disable them or the face is at its neutral.
+ImageLayer expression_texture_layer(const FaceRig& rig, const SynthesizedFace& face);
+
+/// `above` over `below` as one layer (straight alpha, over the union of both boxes);
+/// either one when the other is empty.
+ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above);
+
+/// Everything drawn over the warped photo, as the one layer every front end (CPU and
+/// GL) composites: the expression texture, with the mouth interior over it.
+ImageLayer overlay_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
+
 /// destination = layer over destination, per channel
 /// round(src * a / 255) + round(dst * (255 - a) / 255): what GL's blending (llvmpipe's,
 /// measured by tests/gl/test_gl_mouth.cpp) gives an 8-bit target.
 /// The destination keeps its channel count (1 to 4); pixels outside it are skipped.
 void composite_layer(Image& destination, const ImageLayer& layer);
 
-/// The whole CPU rendering: the photo warped by the rig's mesh, then the mouth layer.
+/// The whole CPU rendering: the photo warped by the rig's mesh, then overlay_layer.
 Image render_face(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face,
                   const WarpOptions& options = {});
 
