@@ -124,17 +124,18 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // expression's signature: sad's inner brows still rise and draw together (oblique
   // brows), fear's brows rise, flatten and draw together. Angry and disgusted differ
   // where Ekman & Friesen tell them apart: angry lowers the brows hard and presses
-  // the lips thin under glaring eyes; disgusted raises the upper lip, lifts the lower
+  // the lips thin under narrowed, tense eyes (AU7: the lower lids up, the upper lids
+  // a little down under the lowered brows); disgusted raises the upper lip, lifts the lower
   // lids (narrowing the eyes from below) and turns the corners down, with the brows
   // only a little lower.
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 1.3}, {4, 0.45}, {15, 1.3}, {17, 0.6}, {41, 1.2}},
        "sad = 1.3 AU1 + 0.45 AU4 + 1.3 AU15 + 0.6 AU17 + 1.2 AU41"},
-      {2, {{4, 1.1}, {5, 0.4}, {7, 1.2}, {17, 0.5}, {23, 1.0}}, "angry = 1.1 AU4 + 0.4 AU5 + 1.2 AU7 + 0.5 AU17 + AU23"},
-      {3, {{1, 1.0}, {2, 0.5}, {4, 0.5}, {5, 1.2}, {7, 0.4}, {20, 1.0}, {26, 0.5}},
-       "fear = AU1 + 0.5 AU2 + 0.5 AU4 + 1.2 AU5 + 0.4 AU7 + AU20 + 0.5 AU26"},
+      {2, {{4, 1.2}, {7, 1.6}, {17, 0.6}, {23, 1.2}}, "angry = 1.2 AU4 + 1.6 AU7 + 0.6 AU17 + 1.2 AU23"},
+      {3, {{1, 1.0}, {2, 0.4}, {4, 0.7}, {5, 1.2}, {7, 0.5}, {20, 1.4}, {26, 0.3}},
+       "fear = AU1 + 0.4 AU2 + 0.7 AU4 + 1.2 AU5 + 0.5 AU7 + 1.4 AU20 + 0.3 AU26"},
       {4, {{1, 1.0}, {2, 1.0}, {5, 1.0}, {26, 1.0}}, "surprised = AU1 + AU2 + AU5 + AU26"},
-      {5, {{9, 1.2}, {10, 1.2}, {15, 1.0}, {17, 1.0}}, "disgusted = 1.2 AU9 + 1.2 AU10 + AU15 + AU17"},
+      {5, {{9, 1.2}, {10, 1.4}, {15, 1.0}, {17, 1.0}}, "disgusted = 1.2 AU9 + 1.4 AU10 + AU15 + AU17"},
   };
   return e;
 }

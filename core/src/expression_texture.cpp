@@ -215,8 +215,9 @@ FoldDepths measure_fold_depths(const Shape& neutral, const Shape& synthesized) {
 
   FoldDepths f;
   const double inward = 0.5 * (dx(kBrowLInner) - dx(kBrowRInner));
-  const double lowering = -0.5 * (dy(kBrowLInner) + dy(kBrowRInner));
-  f.frown = ramp(inward + 0.5 * std::max(0.0, lowering), 0.02, 0.20);
+  // The corrugator (AU4) draws the brows together and folds the skin between them;
+  // lowering alone (AU9's procerus) folds the root of the nose instead (f.nose).
+  f.frown = ramp(inward, 0.02, 0.15);
   double brows_down = 0;
   for (int i : {1, 2, 3, 4, 5, 6, 7, 8}) brows_down -= dy(i) / 8;
   f.brow_shadow = ramp(brows_down, 0.03, 0.18);

@@ -14,7 +14,7 @@
 // real pairs, or an edited shape) instead of the slider values:
 //
 //  fold (Action Unit)                        deepened by
-//  glabellar frown lines (AU4)               inner brows drawn together and down
+//  glabellar frown lines (AU4)               inner brows drawn together
 //  horizontal forehead lines (AU1+2)         brows raised, per line where they rise
 //  shadowed upper lids (AU4)                 brows lowered over the eyes
 //  nose-bridge wrinkles (AU9)                upper lip raised more than the corners
@@ -42,7 +42,7 @@ namespace mien {
 /// in its own face frame (base units). Each depth is a clamped linear ramp of one
 /// motion, so it is continuous and never decreases as that motion grows.
 struct FoldDepths {
-  double frown = 0;         ///< AU4: inner brows together (+ half their lowering)
+  double frown = 0;         ///< AU4: inner brows drawn together
   /// AU1+2: the forehead lines' depth above each brow point (FCP30 0-9), from that
   /// point's raise: the middle only for sad's inner raise, the whole width for surprise.
   std::array<double, 10> forehead{};
