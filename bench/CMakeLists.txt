@@ -9,6 +9,8 @@ if(MIEN_CORE_BENCH_SOURCES)
   add_executable(mien_bench_core ${MIEN_CORE_BENCH_SOURCES})
   target_link_libraries(mien_bench_core PRIVATE mien_core benchmark::benchmark_main mien_warnings)
   target_compile_definitions(mien_bench_core PRIVATE MIEN_BENCH_SHARED_DATA="${MIEN_SHARED_DATA_DIR}")
+  # core_train.cpp trains on the tests' synthetic samples (tests/core/synthetic_training.h).
+  target_include_directories(mien_bench_core PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 # Optional: OpenCV reference methods for the CPU warp (only where libopencv-dev is installed).
 find_package(OpenCV QUIET COMPONENTS core imgproc)

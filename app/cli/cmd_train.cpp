@@ -10,6 +10,8 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "cli/progress.h"
+#include "cli/train_progress.h"
 #include "cli/cli.h"
 #include "mien/paths.h"
 #include "mien/draw.h"
@@ -114,6 +116,10 @@ int cmd_train(const Args& args) {
       .option("sigma-grid", "N", "number of sigmas scored by --sigma auto (default 25)")
       .option("sigma-plot", "PLOT.png", "with --sigma auto: also write the error-against-sigma plot")
       .flag("average-duplicates", "average samples that share an emotion vector (default: refuse them)")
+      .option("threads", "N", "threads for the solve (default 0: every core)")
+      .option("progress", "MODE",
+              "auto (a bar on a terminal, lines otherwise, once training takes over a second; default), bar, "
+              "lines or none")
       .option("output", "MODEL.json", "the model file to write", "o")
       .epilog(
           "Example: mien train assets/training/default.json --kind rbn1 --sigma 0.5 -o rbn1.json\n"
@@ -146,6 +152,10 @@ int cmd_train(const Args& args) {
   options.sigma_grid = p.int_value("sigma-grid", 25);
   if (options.sigma_grid < 2 || options.sigma_grid > 1000) throw UsageError("--sigma-grid must be between 2 and 1000");
   options.average_duplicates = p.has("average-duplicates");
+  options.threads = p.int_value("threads", 0);
+  if (options.threads < 0 || options.threads > 256) throw UsageError("--threads must be between 0 (every core) and 256");
+  const std::string progress_text = p.value_or("progress", "auto");
+  const ProgressMode progress_mode = parse_progress_mode(progress_text);
   const auto plot_path = p.value("sigma-plot");
   require_extension(out, ".json", "--output");
   if (plot_path) require_extension(*plot_path, ".png", "--sigma-plot");
@@ -169,11 +179,15 @@ int cmd_train(const Args& args) {
   }
   const auto start = std::chrono::steady_clock::now();
   TrainResult result;
+  TrainProgress progress(progress_mode, progress_text != "auto");
+  options.progress = [&progress](const TrainingProgress& step) { return progress(step); };
   try {
     result = train_model(set.training_samples(), options, std::filesystem::path(set_path).generic_string());
   } catch (const DataError& e) {
+    progress.finish();
     throw FileError(set_path, e.what());
   }
+  progress.finish();
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (result.sigma_search) print_table(*result.sigma_search);
@@ -202,7 +216,11 @@ int cmd_train(const Args& args) {
     std::printf("sigma: %.6g (%s)\n", r.sigma,
                 result.sigma_search ? "automatic, leave-one-out" : (sigma_text == "paper" ? "the paper's" : "given"));
     std::printf("input distances: min %.6g, max %.6g\n", r.min_input_distance, r.max_input_distance);
-    std::printf("conditioning: cond_2(A) = %.4g\n", r.condition_number);
+    if (r.condition_exact)
+      std::printf("conditioning: cond_2(A) = %.4g\n", r.condition_number);
+    else
+      std::printf("conditioning: cond_1(A) ~ %.4g (an estimate: the exact 2-norm needs an SVD, skipped above %d "
+                  "samples)\n", r.condition_number, static_cast<int>(kExactConditionMaxSamples));
   } else {
     std::printf("sigma: none (the %s model solves no RBF system for these samples)\n", options.kind.c_str());
   }

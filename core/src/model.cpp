@@ -51,7 +51,10 @@ TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainO
   if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2) return RbfModel::train(samples, options, provenance);
   if (options.kind == model_kind::additive) {
     // The additive model has its own sigma rule (model_additive.h); LOO is RBF-only.
-    TrainResult r = AdditiveModel::train(samples, options.auto_sigma ? std::nullopt : options.sigma, provenance);
+    RbfSolveOptions run;
+    run.threads = options.threads;
+    run.progress = options.progress;
+    TrainResult r = AdditiveModel::train(samples, options.auto_sigma ? std::nullopt : options.sigma, provenance, run);
     if (options.auto_sigma) r.notes.push_back("automatic sigma applies to rbn1/rbn2 only; additive used its default");
     return r;
   }

@@ -4,6 +4,8 @@
 #include "mien/model_additive.h"
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,8 @@
 #include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/json_reader.h"
+#include "spd_solve.h"
+#include "training_monitor.h"
 
 namespace mien {
 
@@ -152,8 +156,11 @@ std::vector<std::pair<std::string, double>> AdditiveModel::contributions(const E
 }
 
 TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std::optional<double> sigma,
-                                 const std::string& provenance) {
+                                 const std::string& provenance, const RbfSolveOptions& run) {
   const auto start = std::chrono::steady_clock::now();
+  detail::TrainingMonitor monitor(run.progress);
+  const int threads = detail::resolve_threads(run.threads);
+  monitor.stage("preparing samples", 0.0, 0.02, samples.size());
   if (samples.empty()) throw DataError("additive model: no training samples");
   auto model = std::make_unique<AdditiveModel>();
   model->output_size_ = samples.front().displacement.size();
@@ -238,37 +245,81 @@ TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std
     const double inv = 1.0 / (2.0 * model->sigma_ * model->sigma_);
     Eigen::MatrixXd K(k, k);
     Eigen::MatrixXd R(k, static_cast<Eigen::Index>(model->output_size_));
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const EmotionVector xi = row_emotion(model->mix_centres_, i);
-      for (Eigen::Index j = 0; j < k; ++j) K(i, j) = kernel(xi, model->mix_centres_, j, inv);
-      // Residual of the additive part, divided by the gate: K w = r / g.
-      std::vector<double> axes(model->output_size_, 0.0);
-      for (std::size_t e = 0; e < kEmotionCount; ++e)
-        if (xi[e] != 0.0)
-          for (std::size_t c = 0; c < model->output_size_; ++c) axes[c] += curve_at(model->curves_[e], c, xi[e]);
-      const double g = mixing_gate(xi);
-      const auto& f = mixed[static_cast<std::size_t>(i)]->displacement;
-      for (std::size_t c = 0; c < model->output_size_; ++c)
-        R(i, static_cast<Eigen::Index>(c)) = (f[c] - axes[c]) / g;
+    monitor.stage("kernel matrix", 0.02, 0.1, static_cast<std::size_t>(k));
+    detail::parallel_for(k, threads, [&](Eigen::Index r0, Eigen::Index r1) {
+      std::vector<double> axes(model->output_size_);
+      for (Eigen::Index i = r0; i < r1; ++i) {
+        const EmotionVector xi = row_emotion(model->mix_centres_, i);
+        for (Eigen::Index j = 0; j <= i; ++j) K(i, j) = kernel(xi, model->mix_centres_, j, inv);  // lower triangle
+        // Residual of the additive part, divided by the gate: K w = r / g.
+        std::fill(axes.begin(), axes.end(), 0.0);
+        for (std::size_t e = 0; e < kEmotionCount; ++e)
+          if (xi[e] != 0.0)
+            for (std::size_t c = 0; c < model->output_size_; ++c) axes[c] += curve_at(model->curves_[e], c, xi[e]);
+        const double g = mixing_gate(xi);
+        const auto& f = mixed[static_cast<std::size_t>(i)]->displacement;
+        for (std::size_t c = 0; c < model->output_size_; ++c)
+          R(i, static_cast<Eigen::Index>(c)) = (f[c] - axes[c]) / g;
+      }
+    });
+    // The exact 2-norm condition (an SVD) while it is affordable, else the 1-norm
+    // estimate from the factor (rbf.h, kExactConditionMaxSamples).
+    const bool exact = k <= kExactConditionMaxSamples;
+    double norm1 = 0.0;
+    {
+      Eigen::VectorXd columns = Eigen::VectorXd::Zero(k);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        columns(j) += std::abs(K(j, j));
+        for (Eigen::Index i = j + 1; i < k; ++i) {
+          columns(j) += std::abs(K(i, j));
+          columns(i) += std::abs(K(i, j));
+        }
+      }
+      norm1 = columns.maxCoeff();
     }
-    report.condition_number = condition_number_2norm(K);
-    if (!(report.condition_number < kMaxRbfConditionNumber))
+    if (exact) report.condition_number = condition_number_2norm(Eigen::MatrixXd(K.selfadjointView<Eigen::Lower>()));
+    monitor.stage("factorization", 0.1, 0.9);
+    const bool positive = detail::cholesky_in_place(K, threads, [&](double f) { monitor.report(f); });
+    monitor.stage("solve", 0.9, 0.95);
+    double estimate = std::numeric_limits<double>::infinity();
+    if (positive) {
+      auto solve = [&](Eigen::VectorXd& v) {
+        K.triangularView<Eigen::Lower>().solveInPlace(v);
+        K.triangularView<Eigen::Lower>().adjoint().solveInPlace(v);
+      };
+      estimate = norm1 * detail::estimate_inverse_norm1(k, solve, solve);
+    }
+    report.condition_estimate = estimate;
+    report.condition_exact = exact;
+    if (!exact) report.condition_number = estimate;
+    if (!positive || !(report.condition_number < kMaxRbfConditionNumber))
       throw DataError("additive model: the mixture correction system is numerically singular (condition " +
-                      std::to_string(report.condition_number) + ", sigma " + std::to_string(model->sigma_) +
+                      std::to_string(positive ? report.condition_number : std::numeric_limits<double>::infinity()) +
+                      ", sigma " + std::to_string(model->sigma_) +
                       "): use a smaller sigma or fewer, more distinct mixed samples");
-    model->mix_weights_ = K.ldlt().solve(R);
+    detail::cholesky_solve_in_place(K, R, threads);
+    model->mix_weights_ = std::move(R);
     notes.push_back("mixture correction: " + std::to_string(k) + " mixed sample(s), sigma " +
                     std::to_string(model->sigma_));
   } else {
     notes.push_back("mixture correction: none (no mixed samples); mixtures are the sum of the degree curves");
   }
 
-  std::vector<double> out(model->output_size_);
-  for (const auto& s : samples) {
-    model->displacement(s.emotion, out.data());
-    for (std::size_t c = 0; c < out.size(); ++c)
-      report.max_training_error = std::max(report.max_training_error, std::abs(out[c] - s.displacement[c]));
-  }
+  monitor.stage("training error", 0.95, 1.0);
+  std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
+  std::atomic<int> slot{0};
+  detail::parallel_for(static_cast<Eigen::Index>(samples.size()), threads, [&](Eigen::Index r0, Eigen::Index r1) {
+    const int mine = slot++;
+    std::vector<double> out(model->output_size_);
+    double w = 0.0;
+    for (Eigen::Index i = r0; i < r1; ++i) {
+      const TrainingSample& s = samples[static_cast<std::size_t>(i)];
+      model->displacement(s.emotion, out.data());
+      for (std::size_t c = 0; c < out.size(); ++c) w = std::max(w, std::abs(out[c] - s.displacement[c]));
+    }
+    worst_of[static_cast<std::size_t>(mine)] = w;
+  });
+  report.max_training_error = *std::max_element(worst_of.begin(), worst_of.end());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   model->training_ = {{"source", provenance}, {"samples", samples.size()}, {"mixed_samples", k}};
 
@@ -277,6 +328,7 @@ TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std
   result.report = report;
   result.notes = std::move(notes);
   result.model = std::move(model);
+  monitor.done();
   return result;
 }
 

@@ -2,6 +2,7 @@
 #include "mien/model_rbf.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <ctime>
 #include <map>
@@ -11,6 +12,8 @@
 #include "mien/error.h"
 #include "mien/assert.h"
 #include "mien/json_reader.h"
+#include "spd_solve.h"
+#include "training_monitor.h"
 
 namespace mien {
 namespace {
@@ -78,10 +81,11 @@ struct SampleGroup {
 
 std::vector<SampleGroup> group_by_emotion(const std::vector<const TrainingSample*>& used) {
   std::vector<SampleGroup> groups;
+  std::map<EmotionVector, std::size_t> index;  // 10,000 samples: a search per sample would be O(m^2)
   for (const TrainingSample* s : used) {
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const SampleGroup& g) { return g.emotion == s->emotion; });
-    if (it == groups.end()) groups.push_back({s->emotion, {s}});
-    else it->members.push_back(s);
+    const auto [it, fresh] = index.emplace(s->emotion, groups.size());
+    if (fresh) groups.push_back({s->emotion, {s}});
+    else groups[it->second].members.push_back(s);
   }
   return groups;
 }
@@ -107,6 +111,9 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
                             const std::string& provenance) {
   const std::string& kind = options.kind;
   MIEN_ASSERT(kind == model_kind::rbn1 || kind == model_kind::rbn2, "RbfModel::train: kind " + kind);
+  detail::TrainingMonitor monitor(options.progress);
+  const int threads = detail::resolve_threads(options.threads);
+  monitor.stage("preparing samples", 0.0, 0.01, samples.size());
   validate_samples(samples);
   TrainResult result;
 
@@ -185,7 +192,11 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
   if (options.auto_sigma) {
     // Raw displacements: the LOO table is then in base units (standardization would only
     // rescale each column, which an interpolating network follows exactly).
-    result.sigma_search = choose_sigma_loo(inputs, targets, options.sigma_grid);
+    monitor.stage("sigma search", 0.01, 0.8, static_cast<std::size_t>(m + 1));
+    RbfSolveOptions search_run;
+    search_run.threads = threads;
+    search_run.progress = monitor.nested();
+    result.sigma_search = choose_sigma_loo(inputs, targets, options.sigma_grid, search_run);
     sigma = result.sigma_search->best_sigma;
     std::ostringstream s;
     s << "automatic (leave-one-out over " << result.sigma_search->table.size() << " sigmas from "
@@ -202,20 +213,32 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
 
   auto model = std::make_unique<RbfModel>();
   model->kind_ = kind;
-  model->network_ = RbfNetwork::train(inputs, standardized, sigma, &result.report);
+  monitor.stage("training", options.auto_sigma ? 0.8 : 0.01, 0.97, static_cast<std::size_t>(m + 1));
+  RbfSolveOptions run;
+  run.threads = threads;
+  run.progress = monitor.nested();
+  model->network_ = RbfNetwork::train(inputs, standardized, sigma, &result.report, run);
   model->standard_values_ = standard;
   model->labels_ = std::move(labels);
   model->finish();
 
   // The training error as a user sees it: de-standardized, neutral shift included.
-  std::vector<double> out(static_cast<std::size_t>(n));
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i <= m; ++i) {
-    EmotionVector e{};
-    for (std::size_t k = 0; k < kEmotionCount; ++k) e[k] = inputs(i, static_cast<Eigen::Index>(k));
-    model->displacement(e, out.data());
-    for (Eigen::Index k = 0; k < n; ++k) worst = std::max(worst, std::abs(out[static_cast<std::size_t>(k)] - targets(i, k)));
-  }
+  monitor.stage("training error", 0.97, 1.0);
+  std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
+  std::atomic<int> slot{0};
+  detail::parallel_for(m + 1, threads, [&](Eigen::Index r0, Eigen::Index r1) {
+    const int mine = slot++;
+    std::vector<double> out(static_cast<std::size_t>(n));
+    double w = 0.0;
+    for (Eigen::Index i = r0; i < r1; ++i) {
+      EmotionVector e{};
+      for (std::size_t k = 0; k < kEmotionCount; ++k) e[k] = inputs(i, static_cast<Eigen::Index>(k));
+      model->displacement(e, out.data());
+      for (Eigen::Index k = 0; k < n; ++k) w = std::max(w, std::abs(out[static_cast<std::size_t>(k)] - targets(i, k)));
+    }
+    worst_of[static_cast<std::size_t>(mine)] = w;
+  });
+  const double worst = *std::max_element(worst_of.begin(), worst_of.end());
   result.report.max_training_error = worst;
 
   nlohmann::json training;
@@ -237,6 +260,7 @@ TrainResult RbfModel::train(const std::vector<TrainingSample>& samples, const Tr
 
   result.samples = used.size();
   result.model = std::move(model);
+  monitor.done();
   return result;
 }
 

@@ -2,6 +2,8 @@
 #include "mien/rbf.h"
 
 #include <algorithm>
+#include <atomic>
+#include <vector>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -10,6 +12,8 @@
 
 #include "mien/error.h"
 #include "mien/assert.h"
+#include "spd_solve.h"
+#include "training_monitor.h"
 
 namespace mien {
 namespace {
@@ -95,8 +99,110 @@ double condition_number_2norm(const Eigen::MatrixXd& a) {
   return s(0) / smallest;
 }
 
+namespace {
+
+/// The kernel system of a training, factored: Phi = L L^T in place, D = row sums of Phi.
+struct FactoredKernel {
+  Eigen::MatrixXd factor;  // L in the lower triangle
+  Eigen::VectorXd row_sums;
+  double a_norm1 = 0.0;    // ||A||_1 = max_j sum_i Phi_ij / D_i
+  bool positive = false;   // false: not positive definite in double precision
+};
+
+/// Phi_ij = exp(-|x_i - x_j|^2 / (2 sigma^2)) for the lower triangle, by row blocks on
+/// several threads; the monitor hears after each block.
+Eigen::MatrixXd kernel_lower(const Eigen::MatrixXd& inputs, double sigma, int threads,
+                             detail::TrainingMonitor& monitor) {
+  const Eigen::Index m = inputs.rows();
+  Eigen::MatrixXd phi(m, m);
+  const double k = 1.0 / (2.0 * sigma * sigma);
+  const Eigen::MatrixXd x = inputs.transpose();  // one input per column: contiguous
+  constexpr Eigen::Index kRows = 512;
+  for (Eigen::Index r = 0; r < m; r += kRows) {
+    const Eigen::Index r1 = std::min(m, r + kRows);
+    // Columns of the lower triangle: column j holds rows j..m-1 (contiguous in memory).
+    detail::parallel_for(r1 - r, threads, [&](Eigen::Index c0, Eigen::Index c1) {
+      for (Eigen::Index j = r + c0; j < r + c1; ++j) {
+        phi(j, j) = 1.0;
+        for (Eigen::Index i = j + 1; i < m; ++i) phi(i, j) = std::exp(-(x.col(i) - x.col(j)).squaredNorm() * k);
+      }
+    });
+    monitor.report(1.0 - std::pow(static_cast<double>(m - r1) / static_cast<double>(m), 2.0));
+  }
+  return phi;
+}
+
+/// Builds and factors the kernel system of `inputs` at `sigma` (the stages "kernel
+/// matrix" and "factorization" of the monitor, within [begin, end]).
+FactoredKernel factor_kernel(const Eigen::MatrixXd& inputs, double sigma, int threads,
+                             detail::TrainingMonitor& monitor, double begin, double end,
+                             Eigen::MatrixXd* normalized_copy) {
+  const Eigen::Index m = inputs.rows();
+  const double md = static_cast<double>(m);
+  const double m3 = md * md * md / 3.0, m2 = md * md * 4.0;
+  const double split = begin + (end - begin) * m2 / (m2 + m3);  // exp() per entry ~ 8 flops
+  FactoredKernel out;
+  monitor.stage("kernel matrix", begin, split, static_cast<std::size_t>(m));
+  out.factor = kernel_lower(inputs, sigma, threads, monitor);
+  Eigen::MatrixXd& phi = out.factor;
+  out.row_sums = Eigen::VectorXd::Zero(m);
+  for (Eigen::Index j = 0; j < m; ++j) {  // symmetric: row sums from the lower triangle
+    out.row_sums(j) += phi(j, j);
+    for (Eigen::Index i = j + 1; i < m; ++i) {
+      out.row_sums(i) += phi(i, j);
+      out.row_sums(j) += phi(i, j);
+    }
+  }
+  Eigen::VectorXd column_norms = Eigen::VectorXd::Zero(m);  // of A = diag(1/D) Phi
+  for (Eigen::Index j = 0; j < m; ++j) {
+    column_norms(j) += phi(j, j) / out.row_sums(j);
+    for (Eigen::Index i = j + 1; i < m; ++i) {
+      column_norms(j) += phi(i, j) / out.row_sums(i);
+      column_norms(i) += phi(i, j) / out.row_sums(j);
+    }
+  }
+  out.a_norm1 = column_norms.maxCoeff();
+  if (normalized_copy) {
+    *normalized_copy = phi.selfadjointView<Eigen::Lower>();
+    *normalized_copy = out.row_sums.cwiseInverse().asDiagonal() * *normalized_copy;
+  }
+  monitor.stage("factorization", split, end);
+  out.positive = detail::cholesky_in_place(phi, threads, [&](double f) { monitor.report(f); });
+  return out;
+}
+
+/// cond_1(A) estimate from the factored kernel: A^-1 = Phi^-1 D, A^-T = D Phi^-1.
+double condition_estimate(const FactoredKernel& k) {
+  if (!k.positive) return std::numeric_limits<double>::infinity();
+  const Eigen::MatrixXd& l = k.factor;
+  auto phi_solve = [&](Eigen::VectorXd& v) {
+    l.triangularView<Eigen::Lower>().solveInPlace(v);
+    l.triangularView<Eigen::Lower>().adjoint().solveInPlace(v);
+  };
+  const double inverse = detail::estimate_inverse_norm1(
+      l.rows(),
+      [&](Eigen::VectorXd& v) {
+        v = v.cwiseProduct(k.row_sums);
+        phi_solve(v);
+      },
+      [&](Eigen::VectorXd& v) {
+        phi_solve(v);
+        v = v.cwiseProduct(k.row_sums);
+      });
+  const double c = k.a_norm1 * inverse;
+  return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+double rbf_condition_estimate(const Eigen::MatrixXd& inputs, double sigma, int threads) {
+  const TrainingCallback none;
+  detail::TrainingMonitor monitor(none);
+  return condition_estimate(factor_kernel(inputs, sigma, detail::resolve_threads(threads), monitor, 0.0, 1.0, nullptr));
+}
+
 RbfNetwork RbfNetwork::train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                             double sigma, TrainReport* report) {
+                             double sigma, TrainReport* report, const RbfSolveOptions& run) {
   const auto start = std::chrono::steady_clock::now();
   if (inputs.rows() == 0) throw DataError("RBF training needs at least one sample (got 0)");
   if (targets.rows() != inputs.rows())
@@ -115,36 +221,66 @@ RbfNetwork RbfNetwork::train(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
   require_finite(targets, "target");
   require_distinct_rows(inputs);
 
+  const int threads = detail::resolve_threads(run.threads);
+  detail::TrainingMonitor monitor(run.progress);
+  const Eigen::Index m = inputs.rows();
   RbfNetwork net;
   net.centres_ = inputs;
-  net.sigmas_ = Eigen::VectorXd::Constant(inputs.rows(), sigma);
-  const Eigen::MatrixXd a = normalized_gaussian_matrix(inputs, inputs, net.sigmas_);
+  net.sigmas_ = Eigen::VectorXd::Constant(m, sigma);
 
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
-  const double rcond = lu.rcond();
-  const double cond = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
+  // The exact 2-norm condition needs A itself (an SVD), so small systems keep a copy.
+  Eigen::MatrixXd a;
+  const bool exact = report && m <= kExactConditionMaxSamples;
+  FactoredKernel kernel = factor_kernel(inputs, sigma, threads, monitor, 0.0, 0.9, exact ? &a : nullptr);
+  monitor.stage("solve", 0.9, 0.95);
+  const double cond = condition_estimate(kernel);
   if (!(cond <= kMaxRbfConditionNumber)) {
     const auto [lo, hi] = input_distance_range(inputs);
     std::ostringstream s;
     s << "RBF system is numerically singular: condition number ~" << cond << " (limit "
-      << kMaxRbfConditionNumber << ") with sigma " << sigma << " and " << inputs.rows()
+      << kMaxRbfConditionNumber << ") with sigma " << sigma << " and " << m
       << " samples; try a smaller sigma (inputs are " << lo << " to " << hi << " apart)";
     throw DataError(s.str());
   }
-  net.weights_ = lu.solve(targets);
+  // A W = F  <=>  Phi W = diag(D) F.
+  net.weights_ = kernel.row_sums.asDiagonal() * targets;
+  detail::cholesky_solve_in_place(kernel.factor, net.weights_, threads);
+  kernel = FactoredKernel{};  // the m x m matrix is not needed any more
   net.cache_layout();
 
   if (report) {
+    monitor.stage("training error", 0.95, 1.0);
     const auto [lo, hi] = input_distance_range(inputs);
     report->sigma = sigma;
     report->min_input_distance = lo;
     report->max_input_distance = hi;
-    report->condition_number = condition_number_2norm(a);
+    report->condition_exact = exact;
+    report->condition_number = exact ? condition_number_2norm(a) : cond;
     report->condition_estimate = cond;
-    report->max_training_error = (a * net.weights_ - targets).cwiseAbs().maxCoeff();
+    // max |A W - F| without A: s(x_i) is row i of A W.
+    report->max_training_error = net.max_error_at(inputs, targets, threads);
     report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  monitor.done();
   return net;
+}
+
+double RbfNetwork::max_error_at(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets, int threads) const {
+  const Eigen::Index rows = points.rows();
+  std::vector<double> worst(static_cast<std::size_t>(std::max(1, threads)), 0.0);
+  std::atomic<int> slot{0};
+  detail::parallel_for(rows, threads, [&](Eigen::Index r0, Eigen::Index r1) {
+    const int mine = slot++;
+    Eigen::VectorXd x(points.cols()), out(output_size());
+    double w = 0.0;
+    for (Eigen::Index i = r0; i < r1; ++i) {
+      x = points.row(i).transpose();
+      evaluate_into(x.data(), out.data());
+      w = std::max(w, (out - targets.row(i).transpose()).cwiseAbs().maxCoeff());
+    }
+    worst[static_cast<std::size_t>(mine)] = w;
+  });
+  return *std::max_element(worst.begin(), worst.end());
 }
 
 RbfNetwork RbfNetwork::from_parts(Eigen::MatrixXd centres, Eigen::VectorXd sigmas,

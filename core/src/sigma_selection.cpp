@@ -7,6 +7,7 @@
 
 #include "mien/error.h"
 #include "mien/rbf.h"
+#include "training_monitor.h"
 
 namespace mien {
 
@@ -52,7 +53,7 @@ Eigen::MatrixXd leave_one_out_residuals(const Eigen::MatrixXd& inputs,
 }
 
 SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                             int count) {
+                             int count, const RbfSolveOptions& run) {
   if (inputs.rows() < 3)
     throw DataError("automatic sigma needs at least 3 samples (got " + std::to_string(inputs.rows()) + ")");
   if (count < 2) count = 2;
@@ -66,13 +67,19 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
 
   search.best_loo_rms = std::numeric_limits<double>::infinity();
   const double entries = static_cast<double>(targets.size());
+  detail::TrainingMonitor monitor(run.progress);
+  RbfSolveOptions quiet;
+  quiet.threads = run.threads;
   for (int k = 0; k < count; ++k) {
+    monitor.stage("sigma search " + std::to_string(k + 1) + "/" + std::to_string(count),
+                  static_cast<double>(k) / count, static_cast<double>(k + 1) / count,
+                  static_cast<std::size_t>(inputs.rows()));
     SigmaScore score;
     score.sigma = lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1));
     score.loo_rms = std::numeric_limits<double>::infinity();
     try {
       TrainReport report;
-      (void)RbfNetwork::train(inputs, targets, score.sigma, &report);
+      (void)RbfNetwork::train(inputs, targets, score.sigma, &report, quiet);
       score.condition_number = report.condition_number;
       score.condition_estimate = report.condition_estimate;
       score.loo_rms = std::sqrt(leave_one_out_residuals(inputs, targets, score.sigma).squaredNorm() / entries);
@@ -83,8 +90,7 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
       const Eigen::MatrixXd a =
           normalized_gaussian_matrix(inputs, inputs, Eigen::VectorXd::Constant(inputs.rows(), score.sigma));
       score.condition_number = condition_number_2norm(a);
-      const double rcond = a.partialPivLu().rcond();
-      score.condition_estimate = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
+      score.condition_estimate = rbf_condition_estimate(inputs, score.sigma);
     }
     // Ties (within rounding) go to the smaller, better-conditioned sigma. They happen:
     // on RBN2's layout the LOO error does not depend on sigma at all.
@@ -94,6 +100,7 @@ SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixX
     }
     search.table.push_back(score);
   }
+  monitor.done();
   if (!(search.best_sigma > 0.0)) {
     std::ostringstream s;
     s << "automatic sigma: no sigma between " << lo << " and " << hi

@@ -170,6 +170,30 @@ train_models)
   echo '{"format": "mien-trainingset", "version": 1, "subjects": [' > "$work/bad.json"
   expect 1 "$MIEN" train "$work/bad.json" --kind rbn2 -o "$work/x.json"; contains "bad.json"
   [ ! -e "$work/x.json" ] || fail "a failed training left a model file" ;;
+train_progress)
+  # A large set (2,100 samples): mien train reports its progress (lines in a pipe, asked
+  # for or after a second), on every core or as many threads as asked.
+  awk 'BEGIN { srand(7); printf "{\"format\": \"mien-trainingset\", \"version\": 1, \"subjects\": [], \"samples\": [";
+    for (i = 0; i < 2100; i++) {
+      printf "%s{\"origin\": \"authored\", \"emotion\": [", (i ? "," : "");
+      for (e = 0; e < 6; e++) { x[e] = rand(); printf "%s%.6f", (e ? "," : ""), x[e] }
+      printf "], \"displacement\": [";
+      for (k = 0; k < 60; k++) printf "%s%.6f", (k ? "," : ""), 0.05 * sin(1 + 0.3 * k + 2 * x[k % 6]) * x[int(k / 6) % 6];
+      printf "]}" }
+    print "]}" }' > "$work/large.json"
+  expect 0 "$MIEN" train "$work/large.json" --kind rbn1 --sigma 0.15 --progress lines -o "$work/m.json"
+  contains "mien train:   0% preparing samples"; contains "% training ("; contains "mien train: 100% done"
+  contains "2101 samples)"; contains "cond_1(A) ~"; contains "an estimate"
+  [ "$(grep -c '^mien train: ' <<<"$out")" -le 40 ] || fail "too many progress lines"
+  expect 0 "$MIEN" train "$work/large.json" --kind rbn1 --sigma 0.15 --progress none --threads 1 -o "$work/m1.json"
+  grep -q '^mien train: ' <<<"$out" && fail "--progress none printed progress"
+  expect 0 "$MIEN" synth --model "$work/m1.json" --emotion happy=0.5 -o "$work/h.png"
+  # The small bundled set: nothing extra by default (a pipe, well under a second).
+  expect 0 "$MIEN" train "$MIEN_ASSETS/training/default.json" --kind rbn1 --sigma 0.5 -o "$work/small.json"
+  grep -q '^mien train: ' <<<"$out" && fail "a millisecond training printed progress lines"
+  contains "cond_2(A) ="
+  expect 2 "$MIEN" train "$work/large.json" --kind rbn1 --threads -1 -o "$work/x.json"; contains "--threads"
+  expect 2 "$MIEN" train "$work/large.json" --kind rbn1 --progress loud -o "$work/x.json"; contains "--progress" ;;
 detect_bundled)
   expect 0 "$MIEN" detect "$face" -o "$work/auto.json"
   grep -q "not available" <<<"$out" && skip "built without dlib"

@@ -28,6 +28,7 @@
 #include "mien/rbf.h"
 #include "mien/schema.h"
 #include "mien/sigma_selection.h"
+#include "mien/training_progress.h"
 #include "mien/training_set.h"
 #include "mien/types.h"
 
@@ -75,6 +76,13 @@ struct TrainOptions {
   /// interpolating network cannot give two outputs for one input); true = average
   /// their displacements first (the paper's mean displacement), noted in the result.
   bool average_duplicates = false;
+  /// Threads for the kernel matrix, the factorization and the training error: 0 = every
+  /// hardware thread, 1 = the calling thread only. The result does not depend on it
+  /// beyond rounding (the factorization's sums are split differently).
+  int threads = 0;
+  /// Progress and cancel (training_progress.h): called on the calling thread; return
+  /// false to stop, and train_model throws TrainingCancelled. May be empty.
+  TrainingCallback progress;
 };
 
 struct TrainResult {
@@ -91,6 +99,7 @@ struct TrainResult {
 /// singular system, no usable samples, a non-zero displacement at the all-zero
 /// emotion, mismatched displacement sizes, or an unknown kind (listing the valid ones).
 /// `provenance` is recorded in the model file (e.g. the training set's path).
+/// TrainingCancelled when options.progress returned false.
 TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainOptions& options,
                         const std::string& provenance = {});
 
@@ -108,6 +117,9 @@ std::unique_ptr<ExpressionModel> model_from_json(const nlohmann::json& j, const 
 /// FileError(path, problem) for a missing/unreadable file, bad JSON, wrong format or
 /// version, wrong emotion order or schema, mismatched shapes, non-finite numbers.
 std::unique_ptr<ExpressionModel> load_model(const std::filesystem::path& path);
+/// load_model's parser on text in memory (load_model reads the file and calls the same
+/// checks); `name` is the file named in messages.
+std::unique_ptr<ExpressionModel> parse_model(const std::string& text, const std::string& name);
 /// Atomic (paths.h write_file_atomically). FileError on failure; the target is untouched.
 void save_model(const std::filesystem::path& path, const ExpressionModel& model);
 

@@ -60,8 +60,9 @@ class AdditiveModel final : public ExpressionModel {
   /// non-finite values, negative sliders, duplicate inputs (naming both sources), a
   /// non-zero displacement at the all-zero input, sigma <= 0, or a singular correction
   /// system. `sigma` is the correction kernel's width (default: see .cpp).
+  /// `run`: threads and progress/cancel (training_progress.h) for the correction system.
   static TrainResult train(const std::vector<TrainingSample>& samples, std::optional<double> sigma,
-                           const std::string& provenance);
+                           const std::string& provenance, const RbfSolveOptions& run = {});
   /// Rebuilds from a model file's JSON (kind "additive"). FileError naming `file` and the
   /// field for a missing, mistyped, non-finite or out-of-range value.
   static std::unique_ptr<AdditiveModel> from_json(const nlohmann::json& j, const std::string& file = "model");

@@ -13,6 +13,8 @@
 
 #include <Eigen/Dense>
 
+#include "mien/training_progress.h"
+
 namespace mien {
 
 /// What a training measured, for every model kind (train_model's TrainResult, the CLI's
@@ -22,10 +24,15 @@ struct TrainReport {
   double sigma = 0.0;
   double min_input_distance = 0.0;  ///< the paper's guidance range for sigma
   double max_input_distance = 0.0;
-  double condition_number = 0.0;    ///< 2-norm condition of A, exact (from its SVD)
-  /// 1-norm condition estimate from the LU factors (LAPACK dgecon's estimator): what
-  /// the singularity check uses, because it costs ~5 us where the SVD costs ~90 us.
-  /// Within a factor m of condition_number.
+  /// 2-norm condition of A, exact (from its SVD) up to kExactConditionMaxSamples
+  /// centres; above that the SVD would cost more than the training itself (minutes and
+  /// two more m x m matrices at 10,000), so it is condition_estimate and
+  /// condition_exact is false.
+  double condition_number = 0.0;
+  bool condition_exact = true;
+  /// 1-norm condition estimate of A (Hager's estimator, LAPACK's dlacon, through the
+  /// Cholesky factor of the kernel): what the singularity check uses, because it costs
+  /// a few solves where the SVD costs O(m^3). Within a factor m of condition_number.
   double condition_estimate = 0.0;
   double max_training_error = 0.0;  ///< max |s(x_i) - f_i| after the solve, target units
   double seconds = 0.0;             ///< wall time of the training
@@ -36,6 +43,15 @@ struct TrainReport {
 /// would no longer mean anything.
 inline constexpr double kMaxRbfConditionNumber = 1e13;
 
+/// Up to this many centres TrainReport::condition_number is the exact 2-norm (an SVD).
+inline constexpr Eigen::Index kExactConditionMaxSamples = 2000;
+
+/// How a training runs: threads and the progress/cancel callback (training_progress.h).
+struct RbfSolveOptions {
+  int threads = 0;            ///< 0 = every hardware thread; 1 = the calling thread only
+  TrainingCallback progress;  ///< may be empty; returning false throws TrainingCancelled
+};
+
 class RbfNetwork {
  public:
   RbfNetwork() = default;
@@ -44,8 +60,10 @@ class RbfNetwork {
   /// non-finite, two inputs coincide (naming the rows), or A is numerically singular
   /// (condition estimate above kMaxRbfConditionNumber, reported in the message).
   /// The exact 2-norm condition number (an SVD) is computed only when `report` is given.
+  /// Solved as the symmetric kernel system Phi W = diag(D) F by an in-place Cholesky
+  /// on `run.threads` threads (spd_solve.h): one m x m matrix of memory.
   static RbfNetwork train(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                          double sigma, TrainReport* report = nullptr);
+                          double sigma, TrainReport* report = nullptr, const RbfSolveOptions& run = {});
   /// Rebuilds a trained network from stored parts (model files): centres m x n,
   /// sigmas m (one per centre, eq. 4's sigma_j), weights m x n'. DataError on
   /// mismatched shapes, m == 0, non-finite values or a sigma <= 0.
@@ -59,6 +77,9 @@ class RbfNetwork {
   /// Allocation-free, thread-safe variant for the interactive loop: `x` has n entries,
   /// `out` n' entries (may not alias x). Bitwise the same result as evaluate().
   void evaluate_into(const double* x, double* out) const;
+
+  /// max over rows i and columns of |s(points_i) - targets_i| (evaluated on `threads`).
+  double max_error_at(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets, int threads = 1) const;
 
   const Eigen::MatrixXd& centres() const { return centres_; }  ///< m x n
   const Eigen::VectorXd& sigmas() const { return sigmas_; }    ///< m
@@ -81,6 +102,11 @@ class RbfNetwork {
   RowMajor centre_rows_;              // row-major copies: one centre / weight row is contiguous
   RowMajor weight_rows_;
 };
+
+/// The singularity check's condition estimate of A for `inputs` at `sigma` (what
+/// RbfNetwork::train compares with kMaxRbfConditionNumber; inf when the kernel is not
+/// positive definite in double precision). For tables of sigmas that include singular ones.
+double rbf_condition_estimate(const Eigen::MatrixXd& inputs, double sigma, int threads = 0);
 
 /// Min and max Euclidean distance between distinct rows of `inputs` (0, 0 for m < 2).
 std::pair<double, double> input_distance_range(const Eigen::MatrixXd& inputs);

@@ -17,6 +17,8 @@
 
 #include <Eigen/Dense>
 
+#include "mien/rbf.h"
+
 namespace mien {
 
 /// Leave-one-out residuals of the normalized-Gaussian network with one shared sigma:
@@ -46,8 +48,11 @@ struct SigmaSearch {
 /// Scores `count` sigmas spaced geometrically from the smallest to the largest input
 /// distance (both included) and picks the one with the smallest LOO RMS. DataError
 /// when m < 3 (leaving one out must leave a network to test), inputs coincide, or no
-/// sigma in the range gives a usable system.
+/// sigma in the range gives a usable system. `run.progress` hears once per sigma
+/// (stage "sigma search k/count") and may cancel between sigmas (TrainingCancelled).
+/// The LOO formula needs a full m x m inverse per sigma: meant for hundreds of
+/// samples, not tens of thousands (choose a sigma by hand there).
 SigmaSearch choose_sigma_loo(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& targets,
-                             int count = 25);
+                             int count = 25, const RbfSolveOptions& run = {});
 
 }  // namespace mien
