@@ -231,11 +231,27 @@ void check_finite(const fs::path& path, const Shape& points) {
 
 }  // namespace
 
-PointSet read_point_file(const fs::path& path) {
+namespace {
+
+void check_point_extension(const fs::path& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".json" && ext != ".pts" && ext != ".tem")
     throw FileError(path.string(), "unknown point file extension '" + ext + "' (expected .json, .pts or .tem)");
-  const std::string text = read_file(path);
+}
+
+/// FCP30 from a parsed point file (read_fcp30's rule).
+Shape fcp30_of(const PointSet& set, const fs::path& path, const Schema& schema);
+
+}  // namespace
+
+PointSet read_point_file(const fs::path& path) {
+  check_point_extension(path);
+  return parse_point_file(read_file(path), path);
+}
+
+PointSet parse_point_file(const std::string& text, const fs::path& path) {
+  check_point_extension(path);
+  const std::string ext = lower_extension(path);
   PointSet set;
   if (ext == ".tem") return read_tem(path, text);
   set.points = ext == ".pts" ? read_pts(path, text) : read_json_points(path, text).points;
@@ -263,13 +279,20 @@ Shape map_to_fcp30(const Shape& points, PointLayout layout, const Schema& schema
 }
 
 Shape read_fcp30(const fs::path& path, const Schema& schema) {
-  const PointSet set = read_point_file(path);
+  return fcp30_of(read_point_file(path), path, schema);
+}
+
+namespace {
+
+Shape fcp30_of(const PointSet& set, const fs::path& path, const Schema& schema) {
   if (set.points.size() != schema.size() && set.layout != PointLayout::ibug68 && set.layout != PointLayout::frl189)
     throw FileError(path.string(), "has " + std::to_string(set.points.size()) + " points; expected " +
                                        std::to_string(schema.size()) + " (FCP30), 68 (iBUG) or 189 (FRL)");
   const PointLayout layout = set.points.size() == schema.size() ? PointLayout::fcp30 : set.layout;
   return map_to_fcp30(set.points, layout, schema);
 }
+
+}  // namespace
 
 void write_point_file(const fs::path& path, const Shape& points, const std::string& tem_lines) {
   const std::string ext = lower_extension(path);
@@ -284,7 +307,12 @@ void write_point_file(const fs::path& path, const Shape& points, const std::stri
 
 Annotation read_annotation(const fs::path& path, const Schema& schema) {
   if (lower_extension(path) != ".json") return Annotation{read_fcp30(path, schema), {}};
-  JsonPoints j = read_json_points(path, read_file(path));
+  return parse_annotation(read_file(path), path, schema);
+}
+
+Annotation parse_annotation(const std::string& text, const fs::path& path, const Schema& schema) {
+  if (lower_extension(path) != ".json") return Annotation{fcp30_of(parse_point_file(text, path), path, schema), {}};
+  JsonPoints j = read_json_points(path, text);
   if (!j.schema.empty() && j.schema != schema.name())
     throw FileError(path.string(), "annotation uses schema \"" + j.schema + "\", expected \"" + schema.name() + "\"");
   if (j.points.size() > schema.size())

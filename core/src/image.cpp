@@ -130,8 +130,11 @@ Image::Image(int w, int h, int c, std::uint8_t fill)
 
 Image load_image(const std::filesystem::path& path, int channels) {
   MIEN_ASSERT(channels >= 0 && channels <= 4, "load_image: channels 0 (the file's) to 4");
-  const std::string where = path.string();
-  const std::string bytes = read_file(path);
+  return decode_image(read_file(path), path.string(), channels);
+}
+
+Image decode_image(const std::string& bytes, const std::string& where, int channels) {
+  MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
   if (bytes.empty()) throw FileError(where, "file is empty");
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw FileError(where, "file is too large");

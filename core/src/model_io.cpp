@@ -123,6 +123,10 @@ std::unique_ptr<ExpressionModel> load_model(const std::filesystem::path& path) {
   return model_from_json(read_json_file(path, kLargeJsonLimits), path.string());
 }
 
+std::unique_ptr<ExpressionModel> parse_model(const std::string& text, const std::string& name) {
+  return model_from_json(parse_json(text, name, kLargeJsonLimits), name);
+}
+
 void save_model(const std::filesystem::path& path, const ExpressionModel& model) {
   std::ostringstream out;
   write_readable(out, model.to_json(), 0);

@@ -58,8 +58,15 @@ struct Reader {
 }  // namespace
 
 Schema Schema::load(const std::filesystem::path& path) {
-  const Reader r{path.string()};
-  const json doc = read_json_file(path, kSmallJsonLimits);
+  return from_document(read_json_file(path, kSmallJsonLimits), path.string());
+}
+
+Schema Schema::parse(const std::string& text, const std::string& file) {
+  return from_document(parse_json(text, file, kSmallJsonLimits), file);
+}
+
+Schema Schema::from_document(const nlohmann::json& doc, const std::string& file) {
+  const Reader r{file};
   if (!doc.is_object()) r.fail("", "expected a JSON object");
   if (r.string_member(doc, "format", "") != "mien-schema") r.fail("", "\"format\" is not \"mien-schema\"");
   if (int v = r.int_member(doc, "version", ""); v != 1)

@@ -75,11 +75,23 @@ struct SetReader {
 
 json emotion_json(const EmotionVector& e) { return json(std::vector<double>(e.begin(), e.end())); }
 
+TrainingSet parse_set_document(const json& doc, const fs::path& path, const Schema& schema);
+
 }  // namespace
 
 TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
+  // The size is checked on the file before it is read (read_json_file's promise).
+  return parse_set_document(read_json_file(path, kLargeJsonLimits), path, schema);
+}
+
+TrainingSet parse_training_set(const std::string& text, const fs::path& path, const Schema& schema) {
+  return parse_set_document(parse_json(text, path.string(), kLargeJsonLimits), path, schema);
+}
+
+namespace {
+
+TrainingSet parse_set_document(const json& doc, const fs::path& path, const Schema& schema) {
   const SetReader r{path, path.parent_path(), schema};
-  const json doc = read_json_file(path, kLargeJsonLimits);
   JsonValue top(doc, path.string());
   top.expect_object();
   top["format"].expect_string(kFormat);
@@ -150,6 +162,8 @@ TrainingSet read_training_set(const fs::path& path, const Schema& schema) {
   }
   return set;
 }
+
+}  // namespace
 
 namespace {
 

@@ -23,7 +23,10 @@ std::string_view strip_comment_and_space(std::string_view line) {
 }  // namespace
 
 std::vector<Triangle> read_triangles(const std::string& path, std::size_t vertex_count) {
-  const std::string text = read_file(path);
+  return parse_triangles(read_file(path), path, vertex_count);
+}
+
+std::vector<Triangle> parse_triangles(const std::string& text, const std::string& path, std::size_t vertex_count) {
   std::vector<Triangle> triangles;
   std::size_t start = 0;
   for (int line_number = 1; start < text.size(); ++line_number) {

@@ -1,8 +1,5 @@
 #include "fuzz_parsers.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
@@ -26,37 +23,10 @@ namespace {
 /// libFuzzer's memory limit and be reported as a finding. The header checks still run.
 constexpr long long kMaxFuzzPixels = 4096LL * 4096LL;
 
-/// One scratch folder per process, on tmpfs when there is one (a file per input).
-const fs::path& scratch_dir() {
-  static const fs::path dir = [] {
-    const fs::path base = fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-    fs::path d = base / ("mien-fuzz-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  // Removed at exit (libFuzzer and the replay driver both end through exit()).
-  static const struct Cleanup {
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup;
-  return dir;
-}
-
-fs::path write_input(const std::string& extension, const std::uint8_t* data, std::size_t size) {
-  const fs::path p = scratch_dir() / ("input" + extension);
-  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  if (fd < 0) throw std::runtime_error("fuzz driver: cannot write " + p.string());
-  std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::write(fd, data + done, size - done);
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-  return p;
-}
+/// The name each input goes by: its extension picks the format, as a file's does, and
+/// it is the file named in messages. Its folder does not exist, so a training set that
+/// names annotation files by relative path gets "cannot open" for them, as on disk.
+fs::path input_name(const std::string& extension) { return fs::path("/mien-fuzz-input") / ("input" + extension); }
 
 bool too_many_pixels(const std::uint8_t* data, std::size_t size) {
   int w = 0, h = 0, c = 0;
@@ -74,32 +44,34 @@ const std::vector<std::string>& parser_names() {
 }
 
 bool run_parser(const std::string& name, const std::uint8_t* data, std::size_t size) {
+  // From memory, through the same parsers the file readers call (read_file then
+  // parse_*): no file per input, so a run reaches millions of inputs.
+  const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     if (name == "annotation_json") {
-      const fs::path p = write_input(".json", data, size);
-      (void)read_annotation(p);
+      (void)parse_annotation(text, input_name(".json"));
     } else if (name == "annotation_pts") {
-      (void)read_point_file(write_input(".pts", data, size));
+      (void)parse_point_file(text, input_name(".pts"));
     } else if (name == "annotation_tem") {
-      (void)read_point_file(write_input(".tem", data, size));
+      (void)parse_point_file(text, input_name(".tem"));
     } else if (name == "training_set") {
-      const TrainingSet set = read_training_set(write_input(".json", data, size));
+      const TrainingSet set = parse_training_set(text, input_name(".json"));
       (void)set.training_samples();  // the checks that run when a set is trained
     } else if (name == "model_rbn1" || name == "model_rbn2" || name == "model_additive") {
       // One loader for the three kinds: the seed corpora differ, so each target
       // starts from (and mutates) its kind's fields.
-      const auto model = load_model(write_input(".json", data, size));
+      const auto model = parse_model(text, input_name(".json").string());
       std::vector<double> out(model->output_size());
       EmotionVector e{};
       e[0] = 0.5;
       model->displacement(e, out.data());
     } else if (name == "triangles") {
-      (void)read_triangles(write_input(".txt", data, size).string(), 40);
+      (void)parse_triangles(text, input_name(".txt").string(), 40);
     } else if (name == "png" || name == "jpeg") {
       if (too_many_pixels(data, size)) return true;
-      (void)load_image(write_input(name == "png" ? ".png" : ".jpg", data, size));
+      (void)decode_image(text, input_name(name == "png" ? ".png" : ".jpg").string());
     } else if (name == "schema") {
-      (void)Schema::load(write_input(".json", data, size));
+      (void)Schema::parse(text, input_name(".json").string());
     } else {
       return false;
     }

@@ -54,6 +54,10 @@ struct Annotation {
 /// Reads any supported point file. FileError for a missing file, bad syntax, a
 /// non-finite coordinate or a count that the format header contradicts.
 PointSet read_point_file(const std::filesystem::path& path);
+/// The same parser on bytes already in memory (read_point_file reads the file and calls
+/// it; the fuzz targets call it directly). `name` gives the format (its extension) and
+/// the file named in messages; nothing is read from disk.
+PointSet parse_point_file(const std::string& text, const std::filesystem::path& name);
 
 /// Reads a point file and returns FCP30 (mapping 68/189-point files through the schema).
 /// FileError when the file cannot give exactly schema.size() points.
@@ -68,6 +72,9 @@ void write_point_file(const std::filesystem::path& path, const Shape& points,
 
 /// mien JSON annotations (partial annotations allowed).
 Annotation read_annotation(const std::filesystem::path& path, const Schema& schema = Schema::fcp30());
+/// read_annotation's parser on bytes in memory (`name`: format and messages, as above).
+Annotation parse_annotation(const std::string& text, const std::filesystem::path& name,
+                            const Schema& schema = Schema::fcp30());
 void write_annotation(const std::filesystem::path& path, const Annotation& a);
 
 }  // namespace mien

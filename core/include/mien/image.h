@@ -35,6 +35,9 @@ inline constexpr int kMaxImageSide = 16384;
 /// end with its end-of-image marker), or a header that claims a side above
 /// kMaxImageSide (checked before any pixel memory is allocated).
 Image load_image(const std::filesystem::path& path, int channels = 0);
+/// load_image's decoder on bytes in memory (load_image reads the file and calls it);
+/// `name` is the file named in messages.
+Image decode_image(const std::string& bytes, const std::string& name, int channels = 0);
 
 /// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
 /// previous file is untouched and FileError names the path. Refuses an empty image or

@@ -77,5 +77,7 @@ std::vector<int> find_foldovers(const std::vector<Triangle>& triangles,
 /// ignored). FileError naming the line for a malformed line, an index outside
 /// [0, vertex_count), a repeated index, or a file with no triangle.
 std::vector<Triangle> read_triangles(const std::string& path, std::size_t vertex_count);
+/// read_triangles' parser on text in memory; `name` is the file named in messages.
+std::vector<Triangle> parse_triangles(const std::string& text, const std::string& name, std::size_t vertex_count);
 
 }  // namespace mien

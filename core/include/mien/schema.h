@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace mien {
 
 struct SchemaPoint {
@@ -23,6 +25,9 @@ class Schema {
  public:
   /// Parses and validates a schema file; FileError on any problem.
   static Schema load(const std::filesystem::path& path);
+  /// load's parser on text in memory (load reads the file and calls it); `name` is the
+  /// file named in messages.
+  static Schema parse(const std::string& text, const std::string& name);
   /// The bundled FCP30 schema (asset_path("fcp30.json")), loaded once.
   static const Schema& fcp30();
 
@@ -50,6 +55,7 @@ class Schema {
   std::vector<std::pair<int, int>> mirror_pairs() const;
 
  private:
+  static Schema from_document(const nlohmann::json& doc, const std::string& name);
   std::string name_;
   std::vector<SchemaPoint> points_;
   std::vector<std::pair<int, int>> contour_edges_;

@@ -80,6 +80,11 @@ struct TrainingSet {
 
 /// FileError naming the file (and the JSON pointer of the bad entry) on any problem.
 TrainingSet read_training_set(const std::filesystem::path& path, const Schema& schema = Schema::fcp30());
+/// read_training_set's parser on text in memory (read_training_set reads the file and
+/// calls it). `path` names the set in messages and is the folder its annotation paths
+/// are relative to (those files are read from disk, as for a set on disk).
+TrainingSet parse_training_set(const std::string& text, const std::filesystem::path& path,
+                               const Schema& schema = Schema::fcp30());
 /// Atomic. Annotations referenced by path are written beside the set when `write_annotations`.
 void write_training_set(const std::filesystem::path& path, const TrainingSet& set,
                         bool write_annotations = true);
