@@ -249,19 +249,23 @@ void App::run_pending_script() {
 }
 
 void App::autosave_if_due() {
-  if (!state.options.autosave || !state.face_dirty() || is_bundled(state.face.annotation_path)) return;
-  // Every completed edit is written at once (a ~1 KB file, written beside and renamed,
-  // fsync'd: a few ms), so a crash or kill -9 loses none. A drag in progress is not a
-  // completed edit: it is written when the button is released (no ImGui context when
-  // the App is driven headless: nothing is being dragged then).
-  if (state.edit.points == state.last_autosaved_points) return;
+  if (!state.options.autosave || !state.face.has_image() || is_bundled(state.face.annotation_path)) return;
+  // Every completed edit is appended to the face's journal at once (one short line,
+  // fdatasync'd: edit_journal.h), so a crash or kill -9 loses none. A drag in progress
+  // is not a completed edit: it is written when the button is released (no ImGui
+  // context when the App is driven headless: nothing is being dragged then). While
+  // found unsaved work is being offered, the journal it came from is left alone.
+  if (state.edit.points == state.last_autosaved_points || !state.autosave_offer.empty()) return;
+  if (!state.journal && !state.face_dirty()) return;
   if (ImGui::GetCurrentContext() != nullptr && ImGui::IsAnyMouseDown()) return;
   state.last_autosave = now;
   try {
-    save_face_annotation(autosave_path_for(state.face.annotation_path), state.face.image_path, state.edit.points);
+    if (!state.journal)
+      state.journal = EditJournal::create(journal_path_for(state.face.annotation_path), state.face.saved_points);
+    state.journal->record(state.edit.points);
     state.last_autosaved_points = state.edit.points;
   } catch (const std::exception& e) {
-    state.messages.info(std::string("autosave failed: ") + e.what());
+    state.messages.info(std::string("edit journal failed: ") + e.what());
   }
 }
 

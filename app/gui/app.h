@@ -105,6 +105,8 @@ class App {
   void restore_autosave();
   void discard_autosave();
   void remove_autosave();
+  /// After saving the face to `saved_to`: compacts its edit journal to the saved points.
+  void compact_journal(const std::filesystem::path& saved_to);
   std::filesystem::path dialog_dir() const;
 
   // ---- export (app_export.cpp; these render, so they need the window's GL context) ----

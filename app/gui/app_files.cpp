@@ -25,6 +25,7 @@ void App::open_face(LoadedFace loaded) {
   state.annotate = {};
   fit_views();
   state.last_autosaved_points = state.edit.points;
+  state.journal.reset();  // the previous face's journal; this face's starts with its first edit
   state.autosave_offer.clear();
   if (!loaded.autosave.empty() && state.options.autosave_prompt) state.autosave_offer = loaded.autosave.string();
   state.view = state.face_complete() ? (state.view == View::annotate || state.view == View::train ? View::mix : state.view)
@@ -108,7 +109,28 @@ void App::load_model_file(const fs::path& path) {
 void App::remove_autosave() {
   if (!state.face.has_image()) return;
   std::error_code ec;
+  fs::remove(autosave_path_for(state.face.annotation_path), ec);  // an older app's autosave
+  state.journal.reset();
+  fs::remove(journal_path_for(state.face.annotation_path), ec);
+  state.last_autosaved_points = state.edit.points;
+}
+
+void App::compact_journal(const fs::path& saved_to) {
+  // After a save the annotation holds every edit: the journal starts again from it
+  // (compaction: one base record), ready for the next edit. Saved elsewhere (Save As),
+  // the old journal is removed and the new place gets one with its first edit.
+  std::error_code ec;
   fs::remove(autosave_path_for(state.face.annotation_path), ec);
+  try {
+    if (state.journal && state.journal->path() == journal_path_for(saved_to)) {
+      state.journal->compact(state.edit.points);
+      state.last_autosaved_points = state.edit.points;
+      return;
+    }
+  } catch (const std::exception& e) {
+    state.messages.info(std::string("edit journal: ") + e.what());
+  }
+  remove_autosave();
 }
 
 void App::save_face_as(const fs::path& path) {
@@ -116,7 +138,7 @@ void App::save_face_as(const fs::path& path) {
     fs::path target = path;
     if (target.extension() != ".json") target += ".json";
     save_face_annotation(target, state.face.image_path, state.edit.points);
-    remove_autosave();
+    compact_journal(fs::absolute(target));
     state.face.annotation_path = fs::absolute(target);
     state.face.saved_points = state.edit.points;
     state.recent.add(target);
@@ -149,7 +171,7 @@ bool App::save_all() {
     } else {
       try {
         save_face_annotation(state.face.annotation_path, state.face.image_path, state.edit.points);
-        remove_autosave();
+        compact_journal(state.face.annotation_path);
         state.face.saved_points = state.edit.points;
         state.messages.info("saved " + state.face.annotation_path.string());
       } catch (const std::exception& e) {
@@ -264,11 +286,27 @@ void App::export_points(const fs::path& p) {
 
 void App::restore_autosave() {
   try {
-    Shape pts = import_points(state.autosave_offer, *state.schema);
-    record("restore autosave");
+    const fs::path offer = state.autosave_offer;
+    Shape pts;
+    if (offer.extension() == ".journal") {
+      // Replay, then go on appending to the same journal after its last good record.
+      const auto replay = replay_journal(offer);
+      if (!replay) throw FileError(offer.string(), "the edit journal has gone");
+      if (replay->points.size() > state.schema->size())
+        throw FileError(offer.string(), "holds " + std::to_string(replay->points.size()) + " points; the " +
+                                            state.schema->name() + " schema has " + std::to_string(state.schema->size()));
+      check_points_fit(replay->points, state.face.image, offer.string());
+      pts = replay->points;
+      state.journal = EditJournal::resume(offer, *replay);
+      state.last_autosaved_points = pts;
+      if (replay->torn_tail) state.messages.info("the edit journal's last record was cut short (ignored)");
+    } else {
+      pts = import_points(offer, *state.schema);
+    }
+    record("restore unsaved edits");
     state.edit.points = std::move(pts);
     points_changed();
-    state.messages.info("restored the autosave (not yet saved)");
+    state.messages.info("restored the unsaved edits (not yet saved)");
   } catch (const std::exception& e) {
     state.messages.error(e.what());
   }
@@ -279,6 +317,8 @@ void App::discard_autosave() {
   std::error_code ec;
   fs::remove(state.autosave_offer, ec);
   state.autosave_offer.clear();
+  state.journal.reset();
+  state.last_autosaved_points = state.edit.points;
 }
 
 }  // namespace mien::gui

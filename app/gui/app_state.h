@@ -16,6 +16,7 @@
 #include "gui/recent_files.h"
 #include "gui/undo_stack.h"
 #include "mien/annotation.h"
+#include "mien/edit_journal.h"
 #include "mien/image.h"
 #include "mien/model.h"
 #include "mien/schema.h"
@@ -129,9 +130,11 @@ struct AppState {
   FrameStats stats;
   Shape schematic;                ///< template face for the guided-placement drawing (normalized to [0,1]^2)
   bool quit_requested = false;    ///< set by file.quit; the close dialog may cancel it
-  std::string autosave_offer;     ///< an autosave found beside the opened file, to offer
+  std::string autosave_offer;     ///< unsaved work found for the opened face (a journal), to offer
   double last_autosave = 0.0;
-  Shape last_autosaved_points;
+  Shape last_autosaved_points;    ///< what the journal holds (the last recorded edit)
+  /// The open face's edit journal (edit_journal.h), started by its first edit.
+  std::optional<EditJournal> journal;
 
   bool face_dirty() const { return face.has_image() && edit.points != face.saved_points; }
   bool training_dirty() const {

@@ -160,7 +160,7 @@ void draw_modals(App& app) {
 
   if (!state.autosave_offer.empty() && !ImGui::IsPopupOpen("Restore autosave?")) ImGui::OpenPopup("Restore autosave?");
   if (ImGui::BeginPopupModal("Restore autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("An autosave newer than the saved annotation exists:\n%s", state.autosave_offer.c_str());
+    ImGui::Text("Unsaved edits of this face were found (kept as they were made):\n%s", state.autosave_offer.c_str());
     const bool restore = ImGui::Button("Restore");
     app.layout.item("modal.restore");  // where the GUI tests click
     if (restore) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mien/edit_journal.h"
 #include "mien/error.h"
 #include "mien/json_reader.h"
 #include "mien/paths.h"
@@ -26,6 +27,12 @@ fs::path absolute_normal(const fs::path& p) {
   fs::path a = fs::absolute(p, ec);
   return (ec ? p : a).lexically_normal();
 }
+
+/// The unsaved work to offer for an annotation: its journal when replaying it gives other
+/// points than the annotation holds, else a legacy autosave newer than the annotation.
+/// A journal that cannot be read is not offered (the open goes on; the next edit
+/// starts a new journal).
+fs::path unsaved_work(const fs::path& annotation, const Shape& points);
 
 bool newer_than(const fs::path& a, const fs::path& b) {
   std::error_code ec1, ec2;
@@ -56,6 +63,20 @@ FileKind classify_file(const fs::path& path) {
   throw FileError(path.string(), "unknown \"format\" " + quote_for_message(format) +
                                      " (expected mien-annotation, mien-trainingset or mien-model)");
 }
+
+namespace {
+
+fs::path unsaved_work(const fs::path& annotation, const Shape& points) {
+  try {
+    const fs::path journal = journal_path_for(annotation);
+    if (const auto replay = replay_journal(journal); replay && replay->points != points) return journal;
+  } catch (const Error&) {
+  }
+  const fs::path autosave = autosave_path_for(annotation);
+  return newer_than(autosave, annotation) ? autosave : fs::path();
+}
+
+}  // namespace
 
 fs::path annotation_path_for(const fs::path& photo) {
   return photo.parent_path() / (photo.stem().string() + ".fcp.json");
@@ -95,8 +116,7 @@ LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) 
     out.points = a.points;
   }
   out.doc.saved_points = out.points;
-  const fs::path autosave = autosave_path_for(out.doc.annotation_path);
-  if (newer_than(autosave, out.doc.annotation_path)) out.autosave = autosave;
+  out.autosave = unsaved_work(out.doc.annotation_path, out.points);
   return out;
 }
 
@@ -117,8 +137,7 @@ LoadedFace load_face_from_annotation(const fs::path& annotation_in, const Schema
   check_points_fit(a.points, out.doc.image, annotation.string());
   out.points = a.points;
   out.doc.saved_points = a.points;
-  const fs::path autosave = autosave_path_for(annotation);
-  if (newer_than(autosave, annotation)) out.autosave = autosave;
+  out.autosave = unsaved_work(annotation, out.points);
   return out;
 }
 

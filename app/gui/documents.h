@@ -26,7 +26,10 @@ bool is_bundled(const std::filesystem::path& path);
 struct LoadedFace {
   FaceDocument doc;
   Shape points;                      ///< from the annotation (may be fewer than the schema's)
-  std::filesystem::path autosave;    ///< non-empty when a newer autosave exists
+  /// Non-empty when unsaved work was found: the face's edit journal (edit_journal.h)
+  /// whose replay differs from the annotation, or else an older app's newer
+  /// <name>.autosave.json.
+  std::filesystem::path autosave;
 };
 
 /// A photo, with its annotation when one exists beside it.

@@ -12,7 +12,7 @@ void draw_state_folder_banner(const AppState& state, LayoutReport& layout) {
     return;
   }
   const std::string text = "The photo's folder " + state.face.image_path.parent_path().string() +
-                           " is read-only: this face's annotation and autosave are kept in " +
+                           " is read-only: this face's annotation and edit journal are kept in " +
                            state.face.annotation_path.parent_path().string();
   ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.55f, 0.35f, 0.05f, 1.0f));
   ImGui::BeginChild("state-folder-banner", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 1.6f), false,

@@ -273,3 +273,56 @@ TEST_CASE("App: unknown or disabled commands in a script are reported") {
   CHECK(app.state.messages.pending_error.find("unknown or disabled command 'no.such.command'") != std::string::npos);
   CHECK(app.state.messages.pending_error.find("'file.export-pts'") != std::string::npos);
 }
+
+TEST_CASE("App: every completed edit is in the face's journal; a new App offers it, restores it, a save compacts it") {
+  IsolatedConfig config;
+  const fs::path photo = copied_photo("app-journal");
+  const fs::path journal = photo.parent_path() / "face.fcp.journal";
+  Shape expected;
+  {
+    App app(options({photo.string()}));
+    app.end_frame();
+    CHECK_FALSE(fs::exists(journal));  // no edit yet, no journal
+    REQUIRE(app.commands.run("file.import-points", asset_path(kDefaultFacePoints).string()));
+    app.end_frame();
+    REQUIRE(fs::exists(journal));
+    for (int k = 0; k < 3; ++k) {
+      REQUIRE(app.commands.run("edit.remove-last-point"));
+      app.end_frame();  // the edit is complete: appended and flushed before the frame ends
+    }
+    expected = app.state.edit.points;
+    REQUIRE(expected.size() == bundled_points().size() - 3);
+    const auto r = replay_journal(journal);
+    REQUIRE(r);
+    CHECK(r->edits == 4);
+    CHECK(r->points == expected);
+    // The App is destroyed without saving, as a kill would leave it: nothing more is written.
+  }
+  AppOptions prompt = options({photo.string()});
+  prompt.autosave_prompt = true;
+  {
+    App app(prompt);
+    CHECK(app.state.edit.points.empty());  // the (missing) annotation
+    REQUIRE(app.state.autosave_offer == journal.string());
+    app.restore_autosave();
+    CHECK(app.state.edit.points == expected);
+    CHECK(app.state.face_dirty());
+    // Editing after the restore goes on in the same journal.
+    REQUIRE(app.commands.run("edit.remove-last-point"));
+    app.end_frame();
+    expected = app.state.edit.points;
+    auto r = replay_journal(journal);
+    REQUIRE(r);
+    CHECK(r->edits == 5);
+    CHECK(r->points == expected);
+    REQUIRE(app.commands.run("file.save"));
+    CHECK(app.state.messages.pending_error.empty());
+    r = replay_journal(journal);
+    REQUIRE(r);
+    CHECK(r->edits == 0);  // compacted: one base record, the saved points
+    CHECK(r->base == expected);
+  }
+  App again(prompt);
+  CHECK(again.state.autosave_offer.empty());  // saved: nothing to offer
+  CHECK(again.state.edit.points == expected);
+}
