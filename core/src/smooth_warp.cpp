@@ -146,6 +146,17 @@ void apply_rows(const std::vector<float>& rows, std::size_t count, const std::ve
 
 }  // namespace
 
+double default_dense_spacing(double base_px) {
+  // base/8 (10 px on a 1024 px face photo): the field's piecewise-linear error stays
+  // under 0.2 px there. On smaller faces the spacing stays at 8 px or more: the CPU
+  // warper pays about 40 ns per triangle row, and at 5 px a 512 px photo's mesh had
+  // spans of 2.7 pixels on average and warped slower than a remap of the whole photo
+  // (bench/opencv_warp.cpp); the 8 px mesh's result differs from the 5 px one by a
+  // PSNR of 56-60 dB on London faces at 512 px. Never coarser than base/5 (tiny faces
+  // keep about as many triangles as large ones), never over 12 px (large photos).
+  return std::clamp(base_px / 8.0, std::min(8.0, base_px / 5.0), 12.0);
+}
+
 SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mesh& mesh, double spacing_px) {
   const Schema& schema = Schema::fcp30();
   if (neutral.size() != schema.size())
@@ -160,11 +171,7 @@ SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mes
   rig.frame_base = frame.base;
   rig.frame_theta = frame.theta;
   rig.down = glm::normalize(frame.from_normalized({0.0, -1.0}) - frame.from_normalized({0.0, 0.0}));
-  // base/8 (10 px on a 1024 px face photo): the field's piecewise-linear error stays
-  // under 0.2 px there, and the triangles stay large enough that the warp is no slower
-  // than a remap of the whole photo (bench/opencv_warp.cpp); never under 5 px (small
-  // photos) nor over 12 px (large ones).
-  rig.spacing_px = spacing_px > 0.0 ? spacing_px : std::clamp(frame.base / 8.0, 5.0, 12.0);
+  rig.spacing_px = spacing_px > 0.0 ? spacing_px : default_dense_spacing(frame.base);
   const Shape face = frame.to_normalized(neutral);
   const CentreBuilder names(neutral, schema);
 

@@ -289,7 +289,7 @@ bool cpu_has_avx2() {
 /// n (du, dv). Clamp = false requires every sampled position to lie in
 /// [0, W-1) x [0, H-1) (texel space), so that all four texels exist.
 template <int C, bool Clamp>
-void warp_span(const TexelGrid grid, std::uint8_t* out, int count, std::int64_t u, std::int64_t v,
+__attribute__((always_inline)) inline void warp_span(const TexelGrid grid, std::uint8_t* out, int count, std::int64_t u, std::int64_t v,
                const std::int64_t du, const std::int64_t dv) {
 #if defined(MIEN_WARP_AVX2)
   if constexpr (C == 3 || C == 4) {
@@ -379,11 +379,12 @@ void warp_triangle_rows(const Image& src, const Vec2 from[3], const Vec2 to[3], 
 
   // Covered centres lie in the snapped destination triangle, so their source positions
   // lie in its image under the map: that decides whether clamping can be skipped.
+  detail::SnappedTriangle snapped;
+  if (!detail::snap_triangle(to[0], to[1], to[2], snapped)) return;
   double u_lo = HUGE_VAL, u_hi = -HUGE_VAL, v_lo = HUGE_VAL, v_hi = -HUGE_VAL;
   for (int k = 0; k < 3; ++k) {
-    std::int64_t sx = 0, sy = 0;
-    if (!detail::snap_coordinate(to[k].x, sx) || !detail::snap_coordinate(to[k].y, sy)) return;
-    const double x = static_cast<double>(sx) / detail::kSubpixelOne, y = static_cast<double>(sy) / detail::kSubpixelOne;
+    const double x = static_cast<double>(snapped.x[k]) / detail::kSubpixelOne;
+    const double y = static_cast<double>(snapped.y[k]) / detail::kSubpixelOne;
     const double u = m.ux * x + m.uy * y + m.u0, v = m.vx * x + m.vy * y + m.v0;
     u_lo = std::min(u_lo, u), u_hi = std::max(u_hi, u), v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
   }
@@ -400,7 +401,7 @@ void warp_triangle_rows(const Image& src, const Vec2 from[3], const Vec2 to[3], 
   const std::int64_t du = to_fixed(m.ux), dv = to_fixed(m.vx);
   const TexelGrid grid(src);
   const double u_max = src.width - 1 - kMargin, v_max = src.height - 1 - kMargin;
-  detail::rasterize_spans(to[0], to[1], to[2], dst.width, row_begin, row_end, [&](int y, int x0, int x1) {
+  detail::rasterize_snapped_spans(snapped, dst.width, row_begin, row_end, [&](int y, int x0, int x1) {
     const double px = x0 + 0.5, py = y + 0.5;
     const double u_start = m.ux * px + m.uy * py + m.u0, v_start = m.vx * px + m.vy * py + m.v0;
     const std::int64_t u = to_fixed(u_start) + kWeightRounding;

@@ -114,7 +114,7 @@ TEST_CASE("smooth warp: all sliders at zero give back the photo bit for bit") {
   const Shape neutral = test::neutral_face(size, size);
   const FaceRig rig = build_face_rig(neutral, size, size, {WarpMode::smooth, true});
   CHECK(rig.mesh.landmark_count == 0);
-  CHECK(rig.mesh.triangles.size() > 2000);  // dense: a few pixels between vertices
+  CHECK(rig.mesh.triangles.size() > 1500);  // dense: 8 px between vertices on this small face (the 90-triangle mesh is far coarser)
   const SynthesizedFace still = deform_face(rig, rig.neutral);
   CHECK(still.moved == rig.mesh.vertices);
   CHECK(still.foldovers.empty());
@@ -126,6 +126,13 @@ TEST_CASE("smooth warp: all sliders at zero give back the photo bit for bit") {
   CHECK(out.pixels == photo.pixels);
 }
 
+TEST_CASE("smooth warp: the default spacing is base/8 within [min(8, base/5), 12] px") {
+  CHECK(default_dense_spacing(80.0) == doctest::Approx(10.0));   // a 1024 px photo's face: base/8
+  CHECK(default_dense_spacing(200.0) == doctest::Approx(12.0));  // large faces: 12 px at most
+  CHECK(default_dense_spacing(48.0) == doctest::Approx(8.0));    // small ones: 8 px, not 6
+  CHECK(default_dense_spacing(30.0) == doctest::Approx(6.0));    // tiny ones: base/5
+}
+
 TEST_CASE("smooth warp: vertex spacing and the support") {
   const int size = 600;
   const Shape neutral = test::neutral_face(size, size);
@@ -133,7 +140,7 @@ TEST_CASE("smooth warp: vertex spacing and the support") {
   const SmoothWarpRig& s = smooth(rig);
   const double base = glm::distance(neutral[static_cast<std::size_t>(point("eye.L.inner"))],
                                     neutral[static_cast<std::size_t>(point("eye.R.inner"))]);
-  CHECK(s.spacing_px == doctest::Approx(std::clamp(base / 8.0, 5.0, 12.0)));
+  CHECK(s.spacing_px == doctest::Approx(default_dense_spacing(base)));
   // Every triangle edge of the grid part is at most a diagonal of one cell.
   double longest = 0.0;
   for (const Triangle& t : rig.mesh.triangles)

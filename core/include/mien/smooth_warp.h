@@ -145,11 +145,15 @@ struct SmoothWarpRig {
   std::vector<float> upper_lip_weights;  ///< its rows, like vertex_weights
 };
 
+/// The dense mesh's default vertex spacing in pixels for a face whose frame base is
+/// `base_px`: base/8, but at least min(8 px, base/5) and at most 12 px.
+double default_dense_spacing(double base_px);
+
 /// Builds the smooth warp for a neutral FCP30 face in a width x height photo: fills
 /// `mesh` (dense vertices at their neutral positions, landmark_count 0) and returns the
 /// field. DataError (naming the problem) for a shape that is not FCP30, a degenerate
 /// face frame, inner lip corners not left and right of each other, or a singular
-/// system. `spacing_px` <= 0 picks the default: base / 8, clamped to [5, 12] pixels.
+/// system. `spacing_px` <= 0 picks default_dense_spacing(the face frame's base).
 SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mesh& mesh,
                                 double spacing_px = 0.0);
 

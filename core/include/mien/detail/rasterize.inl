@@ -28,15 +28,46 @@ inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 /// product of the integer edge equations far inside 64 bits).
 inline constexpr double kMaxRasterCoordinate = 1 << 20;
 
+/// std::llround, inline (the library call was a tenth of a dense mesh's warp): rounds
+/// half away from zero, exactly, for |v| < 2^52 (the difference v - trunc(v) is exact).
+inline std::int64_t round_half_away(double v) {
+  const auto t = static_cast<std::int64_t>(v);  // truncates toward zero
+  const double fraction = v - static_cast<double>(t);
+  return t + (fraction >= 0.5) - (fraction <= -0.5);
+}
+
 /// Rounds a pixel coordinate to the sub-pixel grid; false when it is unusable.
 inline bool snap_coordinate(double v, std::int64_t& out) {
   if (!(std::abs(v) <= kMaxRasterCoordinate)) return false;  // also rejects NaN
-  out = static_cast<std::int64_t>(std::llround(v * static_cast<double>(kSubpixelOne)));
+  out = round_half_away(v * static_cast<double>(kSubpixelOne));
   return true;
 }
 
+/// A triangle's vertices on the sub-pixel grid (rasterize_spans' input); false when a
+/// coordinate is unusable.
+struct SnappedTriangle {
+  std::int64_t x[3], y[3];
+};
+inline bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, SnappedTriangle& t) {
+  return snap_coordinate(a.x, t.x[0]) && snap_coordinate(a.y, t.y[0]) && snap_coordinate(b.x, t.x[1]) &&
+         snap_coordinate(b.y, t.y[1]) && snap_coordinate(c.x, t.x[2]) && snap_coordinate(c.y, t.y[2]);
+}
+
+/// floor(n / d) for d > 0. A 64-bit integer division costs tens of cycles and a
+/// triangle needs six of them, which dominated small triangles (a dense mesh has
+/// thousands of 12-pixel ones): where both fit a double's mantissa the quotient comes
+/// from a double division (within one of the truth) and is corrected exactly.
 inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
-  std::int64_t q = n / d;
+  constexpr std::int64_t kExact = std::int64_t{1} << 52;
+  std::int64_t q;
+  if (n > -kExact && n < kExact && d < kExact) {
+    q = static_cast<std::int64_t>(static_cast<double>(n) / static_cast<double>(d));
+    std::int64_t r = n - q * d;
+    while (r < 0) --q, r += d;
+    while (r >= d) ++q, r -= d;
+    return q;
+  }
+  q = n / d;
   if (n % d != 0 && n < 0) --q;
   return q;
 }
@@ -64,14 +95,11 @@ struct RowDivider {
 
 /// Calls span(y, x_begin, x_end) for every row y in [row_begin, row_end) the triangle
 /// covers, with [x_begin, x_end) the covered columns, clipped to [0, width).
-/// Coordinates in pixels. Degenerate or unusable (non-finite, beyond
-/// kMaxRasterCoordinate) triangles cover nothing.
+/// Vertices on the sub-pixel grid (snap_triangle). Degenerate triangles cover nothing.
 template <class Span>
-void rasterize_spans(Vec2 a, Vec2 b, Vec2 c, int width, int row_begin, int row_end, Span&& span) {
-  std::int64_t x[3], y[3];
-  if (!snap_coordinate(a.x, x[0]) || !snap_coordinate(a.y, y[0]) || !snap_coordinate(b.x, x[1]) ||
-      !snap_coordinate(b.y, y[1]) || !snap_coordinate(c.x, x[2]) || !snap_coordinate(c.y, y[2]))
-    return;
+void rasterize_snapped_spans(const SnappedTriangle& snapped, int width, int row_begin, int row_end, Span&& span) {
+  std::int64_t x[3] = {snapped.x[0], snapped.x[1], snapped.x[2]};
+  std::int64_t y[3] = {snapped.y[0], snapped.y[1], snapped.y[2]};
   // Twice the area, positive for counter-clockwise on screen (y down).
   const std::int64_t area2 = (y[1] - y[0]) * (x[2] - x[0]) - (x[1] - x[0]) * (y[2] - y[0]);
   if (area2 == 0) return;
@@ -124,6 +152,13 @@ void rasterize_spans(Vec2 a, Vec2 b, Vec2 c, int width, int row_begin, int row_e
     }
     if (begin < end) span(static_cast<int>(j), static_cast<int>(begin), static_cast<int>(end));
   }
+}
+
+/// The same from pixel coordinates (snapped here).
+template <class Span>
+void rasterize_spans(Vec2 a, Vec2 b, Vec2 c, int width, int row_begin, int row_end, Span&& span) {
+  SnappedTriangle snapped;
+  if (snap_triangle(a, b, c, snapped)) rasterize_snapped_spans(snapped, width, row_begin, row_end, span);
 }
 
 }  // namespace detail
