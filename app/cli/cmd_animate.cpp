@@ -71,6 +71,7 @@ int cmd_animate(const Args& args) {
       .option("frames", "N", "frames in all, first and last included (default 25)")
       .option("fps", "F", "frames per second of the GIF or MP4 (default 25)")
       .option("easing", "NAME", "timing of each segment: linear (default), ease-in-out, ease-in or ease-out")
+      .option("warp", "triangles|smooth", warp_option_help())
       .option("output", "OUT", "OUT.gif, OUT.mp4, or a folder for frame_000.png, frame_001.png, ...", "o")
       .option("progress", "MODE", "auto (default), bar, lines or none");
   add_face_index_option(p);
@@ -90,6 +91,7 @@ int cmd_animate(const Args& args) {
   const double fps = p.double_value("fps", 25.0);
   if (!(fps > 0.0 && fps <= 240.0)) throw UsageError("--fps: expected more than 0 and at most 240");
   const Easing easing = parse_easing(p.value_or("easing", "linear"));
+  const SynthesisOptions synthesis = synthesis_options(p);
   const ProgressMode progress_mode = parse_progress_mode(p.value_or("progress", "auto"));
   // Refuse before rendering anything when the video cannot be made.
   if (video && !find_ffmpeg()) throw Error(out.string() + ": " + ffmpeg_missing_message());
@@ -97,7 +99,7 @@ int cmd_animate(const Args& args) {
   const std::string model_path = p.value_or("model", asset_path(kDefaultModel).string());
   const NeutralFace input = load_neutral_face(p);
   const auto model = load_model(model_path);
-  const FaceRig rig = build_face_rig(input.points, input.image.width, input.image.height);
+  const FaceRig rig = build_face_rig(input.points, input.image.width, input.image.height, synthesis);
   const auto emotions = animation_frames(keyframes, frame_count, easing);
 
   std::optional<TemporaryFolder> temporary;

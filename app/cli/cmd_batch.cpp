@@ -33,6 +33,7 @@ int cmd_batch(const Args& args) {
       .option("out", "DIR", "with --faces: where to write <face>_<emotion>.png (created if needed)", "o")
       .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("jobs", "N", "worker threads (default: one per core)")
+      .option("warp", "triangles|smooth", warp_option_help())
       .option("progress", "MODE", "auto (a bar on a terminal, lines otherwise; default), bar, lines or none");
   add_face_index_option(p);
   add_json_flag(p);
@@ -70,6 +71,7 @@ int cmd_batch(const Args& args) {
   BatchOptions options;
   options.threads = jobs;
   options.face_index = face_index_option(p);
+  options.synthesis = synthesis_options(p);
   Progress progress(progress_mode, "batch", rows.size());
   const BatchReport report = run_batch(rows, *model, options, [&](std::size_t i, const BatchRowResult& r, std::size_t done) {
     progress.step(done, r.ok ? rows[i].output.string() : rows[i].where, r.error);

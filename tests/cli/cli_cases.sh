@@ -109,6 +109,15 @@ smooth_warp)
   done
   expect 0 "$MIEN" sheet --warp smooth -o "$work/sheet.png"
   [ -s "$work/sheet.png" ] || fail "no smooth sheet written"
+  # batch and animate take --warp too, and render exactly what synth renders.
+  mkdir -p "$work/faces"; cp "$face" "$fcp" "$work/faces/"
+  expect 0 "$MIEN" batch --faces "$work/faces" --emotions 'surprised=1' --warp smooth --out "$work/b" --progress none
+  stem=$(basename "$face"); stem=${stem%.*}
+  expect 0 "$IMGDIFF" "$work/smooth.png" "$work/b/${stem}_surprised1.png" --max-diff 0; echo "$out"
+  expect 0 "$MIEN" animate --emotion surprised=1 --frames 3 --warp smooth -o "$work/frames" --progress none
+  expect 0 "$IMGDIFF" "$work/smooth.png" "$work/frames/frame_002.png" --max-diff 0; echo "$out"
+  expect 2 "$MIEN" batch --faces "$work/faces" --emotions 'happy=1' --warp mesh --out "$work/b"; contains "--warp"
+  expect 2 "$MIEN" animate --emotion happy=1 --warp mesh -o "$work/frames"; contains "--warp"
   expect 0 "$MIEN" synth --warp smooth --emotion happy=0.7,surprised=0.5 --backend gl -o "$work/gl.png"
   if grep -q "warning" <<<"$out"; then
     echo "note: no GL here, the smooth CPU/GPU comparison was not run"
