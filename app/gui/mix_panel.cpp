@@ -76,6 +76,7 @@ void MixPanel::draw_side(App& app) {
     ImGui::RadioButton("smooth", &warp, 1);
     app.layout.item("mix.warp.smooth");
     s.mix.warp = warp == 1 ? WarpMode::smooth : WarpMode::triangles;
+    app.layout.text("mix.warp", std::string(warp_mode_name(s.mix.warp)));
     // The folds and wrinkles an expression makes in the skin, drawn over the warp.
     ImGui::Checkbox("wrinkles", &s.mix.expression_texture);
     app.layout.item("mix.texture");
