@@ -40,11 +40,11 @@ target_compile_definitions(mien_gl PRIVATE MIEN_DEFAULT_SHADER_DIR="${MIEN_SHADE
 # --- mien_detect: automatic landmarks through dlib where it is installed (optional) ---
 find_package(dlib QUIET)
 if(dlib_FOUND)
-  add_library(mien_detect STATIC detect/landmark_detector_dlib.cpp)
+  add_library(mien_detect STATIC detect/landmark_detector_dlib.cpp detect/face_placement.cpp)
   target_link_libraries(mien_detect PUBLIC mien_core PRIVATE dlib::dlib)
   message(STATUS "dlib found: automatic landmarks enabled")
 else()
-  add_library(mien_detect STATIC detect/landmark_detector_none.cpp)
+  add_library(mien_detect STATIC detect/landmark_detector_none.cpp detect/face_placement.cpp)
   target_link_libraries(mien_detect PUBLIC mien_core)
   message(STATUS "dlib not found: automatic landmarks disabled")
 endif()

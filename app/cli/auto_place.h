@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "detect/face_placement.h"
 #include "mien/image.h"
 #include "mien/types.h"
 
@@ -14,14 +15,8 @@ namespace mien::cli {
 
 class ArgParser;
 
-struct AutoPlacement {
-  Shape fcp30;               ///< pixels, schema order
-  Shape ibug68;              ///< dlib's 68 points, pixels
-  int face_index = 0;        ///< which face, in order of decreasing size
-  int faces_found = 0;
-  double left = 0, top = 0, right = 0, bottom = 0;  ///< the detector's box, pixels
-  double score = 0;          ///< the detector's confidence
-};
+/// The detector's placement (detect/face_placement.h: the one rule the app uses too).
+using AutoPlacement = detect::FacePlacement;
 
 /// Finds the faces in `image` (read from `image_path`, named in messages) and places the
 /// chosen one's FCPs. Error when automatic landmarks are not in this build; FileError

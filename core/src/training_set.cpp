@@ -227,14 +227,26 @@ std::vector<TrainingSample> TrainingSet::training_samples(const Schema& schema) 
 void write_training_set(const fs::path& path, const TrainingSet& set, bool write_annotations) {
   const fs::path dir = path.parent_path();
   const std::string schema = Schema::fcp30().name();
-  auto annotation_ref = [&](const fs::path& rel, const Annotation& a) -> nlohmann::ordered_json {
-    if (rel.empty()) return detail::annotation_to_json(a.points, schema, a.image);
+  // The file stores every path relative to the file that holds it (the set for its
+  // annotations and inline photos, an annotation for its photo), so a folder of a set
+  // and its faces can be moved or shared; absolute paths in memory (the app's) are
+  // turned relative here. The reader accepts both.
+  auto relative_to = [](const fs::path& p, const fs::path& folder) {
+    if (p.empty() || !p.is_absolute()) return p;
+    std::error_code ec;
+    const fs::path base = fs::absolute(folder.empty() ? fs::path(".") : folder, ec).lexically_normal();
+    const fs::path rel = p.lexically_normal().lexically_relative(base);
+    return rel.empty() ? p : rel;
+  };
+  auto annotation_ref = [&](const fs::path& ref, const Annotation& a) -> nlohmann::ordered_json {
+    if (ref.empty()) return detail::annotation_to_json(a.points, schema, relative_to(a.image, dir));
+    const fs::path rel = relative_to(ref, dir);
     if (write_annotations) {
       const fs::path target = rel.is_absolute() ? rel : dir / rel;
       std::error_code ec;
       if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
       if (ec) throw FileError(target.string(), "cannot create its directory: " + ec.message());
-      write_annotation(target, a);
+      write_annotation(target, Annotation{a.points, relative_to(a.image, target.parent_path())});
     }
     return rel.generic_string();
   };

@@ -131,6 +131,51 @@ TEST_CASE("training set: paths are relative to the set file, not the working dir
   CHECK(set.training_samples().size() == 1);
 }
 
+TEST_CASE("training set: absolute paths in memory are written relative to the set, and the folder can move") {
+  const auto dir = mien::test::temp_dir("trainingset-abs");
+  fs::create_directories(dir / "work" / "faces");
+  mien::TrainingSet set;
+  mien::Subject s;
+  s.id = "c";
+  s.neutral_path = dir / "work" / "faces" / "n.fcp.json";                   // absolute, as the app keeps them
+  s.neutral = {face(3), dir / "work" / "faces" / "n.jpg"};                  // absolute photo
+  mien::ExpressiveEntry e;
+  e.annotation_path = dir / "work" / "faces" / "s.fcp.json";
+  e.annotation = {face(3, 1.0), dir / "work" / "faces" / "s.jpg"};
+  e.emotion = {0, 0, 0, 0, 0, 1};
+  e.labelled = true;
+  s.expressive.push_back(e);
+  set.subjects.push_back(s);
+  mien::Subject inline_subject;
+  inline_subject.id = "d";
+  inline_subject.neutral = {face(4), dir / "work" / "d.jpg"};              // inline, absolute photo
+  set.subjects.push_back(inline_subject);
+  mien::write_training_set(dir / "work" / "set.json", set);
+
+  const std::string text = mien::read_file(dir / "work" / "set.json");
+  CHECK(text.find("\"neutral\": \"faces/n.fcp.json\"") != std::string::npos);
+  CHECK(text.find("\"annotation\": \"faces/s.fcp.json\"") != std::string::npos);
+  CHECK(text.find("\"image\": \"d.jpg\"") != std::string::npos);
+  CHECK(text.find(dir.string()) == std::string::npos);  // no absolute path anywhere
+  CHECK(mien::read_annotation(dir / "work" / "faces" / "n.fcp.json").image == fs::path("n.jpg"));
+
+  // Moved as a folder, it still reads, and the paths resolve inside the new place.
+  fs::rename(dir / "work", dir / "moved");
+  const mien::TrainingSet back = mien::read_training_set(dir / "moved" / "set.json");
+  CHECK(back.subjects[0].neutral_path == fs::path("faces/n.fcp.json"));
+  CHECK(back.subjects[0].neutral.points == face(3));
+  CHECK(back.subjects[0].expressive[0].annotation.points == face(3, 1.0));
+  CHECK(back.subjects[1].neutral.image == fs::path("d.jpg"));
+  CHECK(back.training_samples().size() == 1);
+
+  // A set naming an annotation by an absolute path is read too (older files, hand-made ones).
+  write_text(dir / "abs.json", R"({
+    "format": "mien-trainingset", "version": 1,
+    "emotions": ["happy","sad","angry","fear","surprised","disgusted"], "schema": "fcp30",
+    "subjects": [ { "id": "c", "neutral": ")" + (dir / "moved" / "faces" / "n.fcp.json").string() + R"(" } ] })");
+  CHECK(mien::read_training_set(dir / "abs.json").subjects[0].neutral.points == face(3));
+}
+
 TEST_CASE("training set: bad files name the file and the JSON entry") {
   const auto dir = mien::test::temp_dir("trainingset-errors");
   const std::string head = R"({"format":"mien-trainingset","version":1,)";

@@ -1,0 +1,111 @@
+#include "gui/background_job.h"
+
+#include <algorithm>
+#include <exception>
+
+namespace mien::gui {
+
+void JobControl::progress(double fraction, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  fraction_ = fraction < 0 ? -1.0 : std::min(1.0, fraction);
+  if (!message.empty()) message_ = message;
+}
+
+void JobControl::post(JobApply apply) {
+  std::lock_guard lock(mutex_);
+  posted_.push_back(std::move(apply));
+}
+
+BackgroundJob::~BackgroundJob() {
+  if (control_) control_->cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+bool BackgroundJob::start(std::string name, Work work) {
+  if (active_) return false;
+  if (worker_.joinable()) worker_.join();
+  name_ = std::move(name);
+  active_ = true;
+  started_ = Clock::now();
+  control_ = std::make_unique<JobControl>();
+  finished_ = false;
+  result_ = {};
+  error_.clear();
+  worker_ = std::thread([this, work = std::move(work), control = control_.get()] {
+    try {
+      result_ = work(*control);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      if (error_.empty()) error_ = "failed";
+    } catch (...) {
+      error_ = "failed (unknown error)";
+    }
+    finished_ = true;  // publishes result_ and error_ (sequentially consistent store)
+  });
+  return true;
+}
+
+void BackgroundJob::cancel() {
+  if (active_ && control_) control_->cancel_ = true;
+}
+
+void BackgroundJob::run_posted() {
+  std::vector<JobApply> posted;
+  {
+    std::lock_guard lock(control_->mutex_);
+    posted.swap(control_->posted_);
+  }
+  // After Cancel the intermediate results are dropped too: nothing lands once the user said stop.
+  if (control_->cancelled()) return;
+  for (JobApply& a : posted)
+    if (a) a();
+}
+
+std::optional<JobOutcome> BackgroundJob::poll() {
+  if (!active_) return std::nullopt;
+  run_posted();
+  if (!finished_) return std::nullopt;
+  worker_.join();
+  run_posted();  // what was posted between the last poll and the end
+  JobOutcome out;
+  out.name = name_;
+  if (!error_.empty()) {
+    out.kind = JobOutcome::Kind::failed;
+    out.error = error_;
+  } else if (control_->cancelled()) {
+    out.kind = JobOutcome::Kind::cancelled;
+  } else {
+    try {
+      if (result_) result_();
+    } catch (const std::exception& e) {
+      out.kind = JobOutcome::Kind::failed;
+      out.error = e.what();
+    }
+  }
+  result_ = {};
+  active_ = false;
+  out.seconds = std::chrono::duration<double>(Clock::now() - started_).count();
+  return out;
+}
+
+std::optional<JobOutcome> BackgroundJob::wait() {
+  while (active_) {
+    if (auto out = poll()) return out;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return std::nullopt;
+}
+
+JobStatus BackgroundJob::status() const {
+  JobStatus s;
+  if (!active_) return s;
+  s.name = name_;
+  s.seconds = std::chrono::duration<double>(Clock::now() - started_).count();
+  s.cancelling = control_->cancelled();
+  std::lock_guard lock(control_->mutex_);
+  s.fraction = control_->fraction_;
+  s.message = control_->message_;
+  return s;
+}
+
+}  // namespace mien::gui
