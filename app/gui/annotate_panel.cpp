@@ -10,6 +10,7 @@
 
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
+#include "gui/queue_panel.h"
 
 namespace mien::gui {
 namespace {
@@ -65,6 +66,7 @@ void AnnotatePanel::draw_side(App& app) {
   AppState& s = app.state;
   ImGui::TextUnformatted("Annotate");
   ImGui::Separator();
+  draw_queue_side(app);
   if (!s.face.has_image()) {
     ImGui::TextWrapped("No photo. Open one with %s, by dropping it on the window, or on the command line: "
                        "mien FACE.jpg",
@@ -148,6 +150,8 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
     ImGui::TextWrapped("Drop a photo here.");
     return;
   }
+  draw_queue_strip(app);
+  size.y -= queue_strip_height(app) > 0 ? queue_strip_height(app) + ImGui::GetStyle().ItemSpacing.y : 0.0f;
   const bool hovered = image.place("##annotate", size, s.face.image.width, s.face.image.height);
   app.layout.view("annotate", image.view);
   const bool navigating = image.view.navigate(hovered);
@@ -242,7 +246,7 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   try {
     app.live.ensure_source(app.warp_renderer(), s.face);
     image.compose([&](const gl::ViewTransform& t) {
-      app.warp_renderer().draw_source(t, image.view.scale < 1.0f);
+      app.warp_renderer().draw_source(app.live.texture_view(t), image.view.scale * static_cast<float>(app.live.display_factor()) < 1.0f);
       gl::OverlayScene scene;
       scene.points = points;
       scene.selected = s.annotate.selected;

@@ -76,7 +76,7 @@ App::App(AppOptions options, double start) : layout(options.layout_file) {
   register_commands();
 
   if (state.options.files.empty() && !state.options.no_default_face) open_path(asset_path(kDefaultFace));
-  for (const std::string& f : state.options.files) open_path(f);
+  open_startup_files(state.options.files);
   if (!state.model.model) {
     try {
       state.model.model = load_model(asset_path(kDefaultModel));
@@ -152,6 +152,7 @@ void App::new_model(TrainResult result) {
 void App::record(const std::string& label) { state.undo.push(state.edit, label); }
 
 void App::points_changed() {
+  queue_points_changed();
   if (!state.face.linked_to_training()) return;
   auto& subjects = state.edit.training.subjects;
   if (state.face.training_subject >= static_cast<int>(subjects.size())) return;
@@ -187,7 +188,7 @@ void App::dispatch_keys(bool blocked, bool text_input) {
   std::vector<KeyEvent> rest;
   for (const KeyEvent& k : keys_) {
     const Shortcut chord{k.key, (k.mods & kModControl) != 0, (k.mods & kModShift) != 0};
-    const Command* c = commands.bound_to(chord);
+    const Command* c = commands.bound_to_enabled(chord);
     if (c && (chord.ctrl || !text_input)) commands.run(c->name);
     else rest.push_back(k);
   }
@@ -207,11 +208,12 @@ void App::on_close_requested() {
 }
 
 bool App::busy() const {
-  return state.mix.playing || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
+  return job.running() || state.mix.playing || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
 }
 
 void App::begin_frame(double t) {
   now = t;
+  poll_jobs();
   run_pending_script();
   frame_start_training_revision_ = state.edit.training_revision;
   if (state.mix.playing) {
@@ -232,6 +234,10 @@ void App::end_frame() {
 
 void App::run_pending_script() {
   if (frame_index_ < 3) return;  // let the first layouts settle
+  if (script_waits_for_job_) {
+    if (job.running()) return;
+    script_waits_for_job_ = false;
+  }
   if (script_wait_frames_ > 0) {
     --script_wait_frames_;
     return;
@@ -241,6 +247,10 @@ void App::run_pending_script() {
     script_.pop_front();
     if (name == "wait") {
       script_wait_frames_ = arg.empty() ? 1 : std::max(1, std::atoi(arg.c_str()));
+      return;
+    }
+    if (name == "wait-job") {  // the rest of the script waits until the background job has landed
+      script_waits_for_job_ = true;
       return;
     }
     if (!commands.run(name, arg)) state.messages.error("--exec: unknown or disabled command '" + name + "'");

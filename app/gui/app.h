@@ -11,6 +11,8 @@
 //   app_commands.cpp  the commands table (names, menu labels, shortcuts, actions)
 //   app_files.cpp     open, save, recent files, autosave, training-set photos
 //   app_export.cpp    frame and animation export (ffmpeg through an argv)
+//   app_queue.cpp     the face queue: open, step (saving on moving on), batch auto-place, batch export
+//   app_jobs.cpp      the long tasks run as background jobs (photo loading, auto-place, training)
 
 #include <deque>
 #include <functional>
@@ -22,6 +24,7 @@
 
 #include "gl/overlay_renderer.h"
 #include "gl/warp_renderer.h"
+#include "gui/background_job.h"
 #include "gui/app_state.h"
 #include "gui/commands.h"
 #include "gui/documents.h"
@@ -89,6 +92,8 @@ class App {
 
   // ---- files (app_files.cpp) ----
   void open_path(const std::filesystem::path& path);
+  /// The command line's files: a folder, or several photos, become a queue (app_queue.cpp).
+  void open_startup_files(const std::vector<std::string>& files);
   void open_face(LoadedFace loaded);
   bool save_all();
   void save_face_as(const std::filesystem::path& path);
@@ -108,6 +113,27 @@ class App {
   /// After saving the face to `saved_to`: compacts its edit journal to the saved points.
   void compact_journal(const std::filesystem::path& saved_to);
   std::filesystem::path dialog_dir() const;
+
+  // ---- the face queue (app_queue.cpp) ----
+  /// Makes `queue` the queue and opens its first face (Annotate view).
+  void open_queue(FaceQueue queue, const std::string& what);
+  /// Saves the current face when it has unsaved points, then opens face `index`.
+  /// False (and the current face kept) when the save failed.
+  bool queue_go(std::size_t index);
+  void queue_step(int delta);
+  /// Auto-places every face of the queue that has no point yet (a background job).
+  void queue_auto_place_all();
+  /// Batch export of the queue's complete faces: `format` pts | tem | csv | set, into
+  /// `target` (a folder for pts/tem, a file for csv/set). A background job.
+  void queue_export(const std::string& format, const std::filesystem::path& target);
+
+  // ---- background jobs (app_jobs.cpp) ----
+  /// Opens a photo on a worker thread (large photos: a downscaled copy is shown first).
+  void open_photo_in_background(const std::filesystem::path& photo, std::function<void()> then = {});
+  /// Auto-places the open face on a worker thread; the result is one undo step.
+  void auto_place_in_background();
+  /// Applies finished jobs' results and reports how they ended (each frame).
+  void poll_jobs();
 
   // ---- export (app_export.cpp; these render, so they need the window's GL context) ----
   void export_frame(const std::filesystem::path& path);
@@ -134,6 +160,7 @@ class App {
   TrainPanel train_panel;
   MixPanel mix_panel;
   TeachPanel teach_panel;
+  BackgroundJob job;  ///< the one long task running off the UI thread (background_job.h)
   bool ffmpeg_available = false;
   double now = 0.0;  ///< the clock at the start of this frame (seconds)
   /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
@@ -141,9 +168,13 @@ class App {
 
  private:
   void register_commands();  // app_commands.cpp
+  void register_queue_commands();  // app_queue.cpp
   void run_pending_script();
   void autosave_if_due();
   void update_stats();
+  void queue_points_changed();
+  void queue_auto_placed(std::size_t index, const std::filesystem::path& photo, const Shape& points);
+  void start_new_face();
 
   std::unique_ptr<gl::WarpRenderer> warp_;
   std::unique_ptr<gl::OverlayRenderer> overlay_;
@@ -153,6 +184,7 @@ class App {
   int frame_start_training_revision_ = 0;
   std::deque<std::pair<std::string, std::string>> script_;
   int script_wait_frames_ = 0;
+  bool script_waits_for_job_ = false;  ///< "wait-job" in a script
   int frame_index_ = 0;
   std::string screenshot_path_;
   bool exit_now_ = false;

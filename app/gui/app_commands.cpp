@@ -103,23 +103,9 @@ void App::register_commands() {
     points_changed();
   }, [this] { return !state.edit.points.empty(); });
   // The paper's future work: dlib places all 30 points; the user then corrects them.
+  // Runs as a background job (app_jobs.cpp): a large photo takes seconds; the result is one undo step.
   add("edit.auto-place", "Auto-place all points (dlib)", {ctrl(GLFW_KEY_D)}, [this](const std::string&) {
-    try {
-      const auto faces = detect::detect_faces(convert_channels(state.face.image, 3));
-      if (faces.empty()) {
-        state.messages.error("auto-place: no face found in " + state.face.image_path.filename().string());
-        return;
-      }
-      record("auto-place points");
-      state.edit.points = faces.front().fcp30;
-      state.annotate.selected = -1;
-      state.annotate.replace = -1;
-      points_changed();
-      state.messages.info("auto-placed 30 points (dlib, confidence " + std::to_string(faces.front().score) +
-                          "): check them, drag any that are off");
-    } catch (const std::exception& e) {
-      state.messages.error(std::string("auto-place: ") + e.what());
-    }
+    auto_place_in_background();
   }, [this] { return state.face.has_image() && detect::detection_available(); });
 
   // ---- View
@@ -219,6 +205,7 @@ void App::register_commands() {
   add("app.screenshot", "Screenshot of the window", {}, [this](const std::string& arg) {
     screenshot_path_ = arg.empty() ? "mien-screenshot.png" : arg;
   });
+  register_queue_commands();  // app_queue.cpp: queue.*
   teach_panel.register_commands(*this);  // teach.next / previous / step / presenter / export
 }
 

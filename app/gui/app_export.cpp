@@ -4,11 +4,16 @@
 // the ones `mien animate` uses.
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 #include "gui/app.h"
 #include "mien/video_encoder.h"
 #include "mien/animation.h"
 #include "mien/error.h"
+#include <nlohmann/json.hpp>
+
+#include "mien/model.h"
+#include "mien/synthesis.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -26,25 +31,44 @@ void App::export_frame(const fs::path& path) {
 }
 
 void App::export_animation(const fs::path& folder) {
-  try {
-    if (!state.face_complete() || !state.model.model)
-      throw Error("nothing to animate: the face needs 30 points and a model");
+  if (!state.face_complete() || !state.model.model) {
+    state.messages.error("nothing to animate: the face needs 30 points and a model");
+    return;
+  }
+  // A background job on the CPU renderer (synthesis.h's render_face, which the GL warp
+  // matches to 1 grey level): the window keeps drawing, a large photo is exported at
+  // full size, and the job has its own copies of the photo, the points and the model.
+  auto photo = std::make_shared<const Image>(state.face.image);
+  std::shared_ptr<const ExpressionModel> model = model_from_json(state.model.model->to_json());
+  const Shape points = state.edit.points;
+  const EmotionVector target = state.edit.mix;
+  const int count = std::max(2, state.mix.export_frames);
+  SynthesisOptions options;
+  options.warp = state.mix.warp;
+  const bool ffmpeg = ffmpeg_available;
+  const bool started = job.start("Export animation", [this, photo, model, points, target, count, options, ffmpeg,
+                                                      folder](JobControl& c) -> JobApply {
     fs::create_directories(folder);
-    gl::WarpRenderer& warp = warp_renderer();
+    const FaceRig rig = build_face_rig(points, photo->width, photo->height, options);
     // Linear from neutral to the sliders: frame k of N is the mixture times k / (N - 1).
-    const auto emotions = animation_frames({EmotionVector{}, state.edit.mix}, std::max(2, state.mix.export_frames));
+    const auto emotions = animation_frames({EmotionVector{}, target}, count);
     const int frames = static_cast<int>(emotions.size());
+    const double steps = frames + (ffmpeg ? 2 : 0);
     for (int k = 0; k < frames; ++k) {
-      const EmotionVector& e = emotions[static_cast<std::size_t>(k)];
-      if (!live.update(warp, state.face, state.edit.points, state.model, e, false)) throw Error(live.problem());
+      if (c.cancelled()) return {};
+      c.progress(k / steps, "frame " + std::to_string(k + 1) + " of " + std::to_string(frames));
+      const SynthesizedFace face = synthesize_face(rig, *model, emotions[static_cast<std::size_t>(k)]);
       char name[32];
       std::snprintf(name, sizeof name, "frame_%03d.png", k);
-      save_png(folder / name, warp.read_back());
+      save_png(folder / name, render_face(*photo, rig, face));
     }
     std::string done = "exported " + std::to_string(frames) + " frames to " + folder.string();
-    if (ffmpeg_available) {
+    if (ffmpeg) {
       const std::string pattern = (folder / "frame_%03d.png").string();
+      int step = frames;
       for (const char* name : {"animation.gif", "animation.mp4"}) {
+        if (c.cancelled()) return {};
+        c.progress(step++ / steps, std::string("encoding ") + name);
         try {
           encode_video(pattern, 25.0, folder / name);  // atomic; ffmpeg's message on failure
           done += std::string(", ") + name;
@@ -55,10 +79,9 @@ void App::export_animation(const fs::path& folder) {
     } else {
       done += " (no GIF/video: ffmpeg is not on PATH)";
     }
-    state.messages.info(done);
-  } catch (const std::exception& e) {
-    state.messages.error(e.what());
-  }
+    return [this, done] { state.messages.info(done); };
+  });
+  if (!started) state.messages.error("export animation: wait for \"" + job.status().name + "\" to finish (or cancel it)");
 }
 
 }  // namespace mien::gui

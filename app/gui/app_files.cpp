@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "gui/app.h"
+#include "gui/photo_preview.h"
 #include "mien/error.h"
 #include "mien/paths.h"
 #include "mien/point_checks.h"
@@ -38,6 +39,10 @@ void App::open_path(const fs::path& path) {
   try {
     switch (classify_file(path)) {
       case FileKind::photo: {
+        if (is_large_photo_file(path)) {  // decoded on a worker; the window keeps drawing (app_jobs.cpp)
+          open_photo_in_background(path);
+          break;
+        }
         LoadedFace loaded = load_face_from_photo(path, *state.schema);
         open_face(std::move(loaded));
         break;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gui/app_options.h"
+#include "gui/queue_model.h"
 #include "gui/recent_files.h"
 #include "gui/undo_stack.h"
 #include "mien/annotation.h"
@@ -43,6 +44,11 @@ struct FaceDocument {
   Image image;                            ///< as loaded (1, 3 or 4 channels)
   Shape saved_points;                     ///< what is on disk: differs from Editable::points = unsaved
   int image_revision = 0;                 ///< bumped when `image` changes (renderer re-upload)
+  /// For a very large photo, the reduced copy that is drawn (photo_preview.h): one of its
+  /// pixels is display_factor x display_factor of `image`'s. Empty: `image` is drawn.
+  Image display;
+  int display_factor = 1;
+  const Image& shown() const { return display.empty() ? image : display; }
   /// When the face is a training-set photo: which one (subject index, entry index;
   /// entry -1 = the subject's neutral). Edits are mirrored into the set.
   int training_subject = -1;
@@ -114,6 +120,9 @@ struct FrameStats {
   int warp_count = 0;
 };
 
+/// What a face of the queue with no point yet starts from when it is opened.
+enum class QueueStart { nothing, previous_face, auto_place };
+
 struct AppState {
   AppOptions options;
   const Schema* schema = nullptr;
@@ -127,6 +136,9 @@ struct AppState {
   AnnotateState annotate;
   Messages messages;
   RecentFiles recent;
+  FaceQueue queue;                ///< the faces being worked through (empty: one face at a time)
+  QueueStart queue_start = QueueStart::nothing;
+  Shape previous_face_points;     ///< the last face left in the queue (for QueueStart::previous_face)
   FrameStats stats;
   Shape schematic;                ///< template face for the guided-placement drawing (normalized to [0,1]^2)
   bool quit_requested = false;    ///< set by file.quit; the close dialog may cancel it

@@ -7,6 +7,7 @@
 
 #include "gui/app.h"
 #include "gui/presets.h"
+#include "gui/queue_panel.h"
 #include "gui/state_folder_banner.h"
 
 namespace mien::gui {
@@ -78,6 +79,7 @@ void draw_menu_bar(App& app) {
     item("edit.clear-points");
     ImGui::EndMenu();
   }
+  draw_queue_menu(app);
   if (ImGui::BeginMenu("View")) {
     item("view.annotate");
     item("view.train");
@@ -130,6 +132,7 @@ void draw_toolbar(App& app) {
 
 void draw_status_bar(App& app) {
   ImGui::Separator();
+  if (draw_job_bar(app)) return;  // a running job's progress and Cancel take the bar
   const FrameStats& st = app.state.stats;
   ImGui::Text("%s", app.state.messages.status.c_str());
   char right[160];

@@ -1,5 +1,7 @@
 #include "gui/commands.h"
 
+#include <algorithm>
+
 #include "mien/error.h"
 
 namespace mien::gui {
@@ -44,8 +46,10 @@ std::string Command::shortcut_text() const {
 void CommandRegistry::add(Command c) {
   if (commands_.count(c.name)) throw DataError("command " + c.name + " is declared twice");
   for (const Shortcut& s : c.shortcuts)
-    if (const Command* other = bound_to(s))
-      throw DataError("commands " + other->name + " and " + c.name + " both claim " + gui::shortcut_text(s));
+    for (const auto& [name, other] : commands_)
+      if (std::find(other.shortcuts.begin(), other.shortcuts.end(), s) != other.shortcuts.end() &&
+          (!other.enabled || !c.enabled))
+        throw DataError("commands " + other.name + " and " + c.name + " both claim " + gui::shortcut_text(s));
   std::string name = c.name;
   commands_[name] = std::move(c);
 }
@@ -59,6 +63,13 @@ const Command* CommandRegistry::bound_to(const Shortcut& chord) const {
   for (const auto& [name, c] : commands_)
     for (const Shortcut& s : c.shortcuts)
       if (s == chord) return &c;
+  return nullptr;
+}
+
+const Command* CommandRegistry::bound_to_enabled(const Shortcut& chord) const {
+  for (const auto& [name, c] : commands_)
+    for (const Shortcut& s : c.shortcuts)
+      if (s == chord && (!c.enabled || c.enabled())) return &c;
   return nullptr;
 }
 

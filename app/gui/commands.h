@@ -41,7 +41,9 @@ struct Command {
 
 class CommandRegistry {
  public:
-  /// Adds a command; DataError when its name or one of its chords is taken already.
+  /// Adds a command; DataError when its name is taken, or one of its chords is and either
+  /// command has no `enabled` condition (a chord is shared only by commands that say when
+  /// they apply, e.g. in different views).
   void add(Command c);
   const Command* find(const std::string& name) const;
   bool is_enabled(const std::string& name) const;
@@ -53,6 +55,9 @@ class CommandRegistry {
   const std::map<std::string, Command>& all() const { return commands_; }
   /// The command a chord runs, or nullptr.
   const Command* bound_to(const Shortcut& chord) const;
+  /// The enabled command among those sharing a chord (PgDn: the Teach step or the queue's
+  /// next face, by view), or nullptr.
+  const Command* bound_to_enabled(const Shortcut& chord) const;
   /// "Save (Ctrl+S)": a button's text with the command's main shortcut.
   std::string label_with_shortcut(const std::string& text, const std::string& name) const;
 

@@ -12,8 +12,9 @@ void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& fac
   mesh_valid_ = false;
   valid_ = false;
   image_revision_ = -1;
-  renderer.set_source(face.image);
+  renderer.set_source(face.shown());
   image_revision_ = face.image_revision;
+  factor_ = face.shown().width == face.image.width ? 1 : face.display_factor;
 }
 
 bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, const Shape& neutral,
@@ -47,17 +48,29 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
 
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    // A very large photo is warped in its display copy (the points divided by the copy's
+    // factor); what the overlays and the panels read is scaled back to the photo's pixels.
+    const double f = static_cast<double>(factor_);
+    const Image& shown = face.shown();
     if (new_mesh) {
       mesh_valid_ = false;
       check_distinct_points(neutral, face.annotation_path.filename().string());
-      rig_ = build_face_rig(neutral, face.image.width, face.image.height, options_);
+      Shape scaled = neutral;
+      for (Vec2& p : scaled) p /= f;
+      rig_ = build_face_rig(scaled, shown.width, shown.height, options_);
       renderer.set_mesh(rig_.mesh.vertices, rig_.mesh.triangles);
+      mesh_ = rig_.mesh;
+      for (Vec2& v : mesh_.vertices) v *= f;
       mesh_neutral_ = neutral;
       mesh_valid_ = true;
     }
     face_ = synthesize_face(rig_, *model.model, emotion);
     renderer.set_destination(face_.moved);
-    renderer.set_layer(overlay_layer(face.image, rig_, face_));
+    renderer.set_layer(overlay_layer(shown, rig_, face_));
+    synthesized_ = face_.points;
+    moved_ = face_.moved;
+    for (Vec2& p : synthesized_) p *= f;
+    for (Vec2& p : moved_) p *= f;
     renderer.render();
     if (finish) renderer.finish();
   } catch (const std::exception& e) {

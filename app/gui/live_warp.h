@@ -43,18 +43,30 @@ class LiveWarp {
   /// Forces a rebuild on the next update (e.g. a new GL renderer).
   void invalidate() { valid_ = false; image_revision_ = -1; }
 
-  const Shape& synthesized() const { return face_.points; }
-  const FaceRig& rig() const { return rig_; }
-  const Mesh& mesh() const { return rig_.mesh; }
-  const std::vector<Vec2>& moved() const { return face_.moved; }
+  /// In the photo's pixels (also when a large photo is warped in its display copy).
+  const Shape& synthesized() const { return synthesized_; }
+  const FaceRig& rig() const { return rig_; }  ///< in the renderer's pixels (display_factor())
+  const Mesh& mesh() const { return mesh_; }   ///< in the photo's pixels
+  const std::vector<Vec2>& moved() const { return moved_; }
+  /// Photo pixels per renderer pixel: 1, or the display copy's factor (photo_preview.h).
+  int display_factor() const { return factor_; }
+  /// `t` (image pixels -> view) for drawing the renderer's textures, which hold the display copy.
+  gl::ViewTransform texture_view(gl::ViewTransform t) const {
+    t.zoom *= factor_;
+    return t;
+  }
   const std::vector<int>& foldovers() const { return face_.foldovers; }
-  const SynthesizedFace& face() const { return face_; }
+  const SynthesizedFace& face() const { return face_; }  ///< in the renderer's pixels
   const std::string& problem() const { return problem_; }
   double warp_ms() const { return warp_ms_; }
   bool warped_this_frame() const { return warped_this_frame_; }
 
  private:
   int image_revision_ = -1;
+  int factor_ = 1;
+  Mesh mesh_;
+  Shape synthesized_;
+  std::vector<Vec2> moved_;
   Shape mesh_neutral_;
   int model_revision_ = -1;
   EmotionVector emotion_{};

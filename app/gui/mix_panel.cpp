@@ -132,7 +132,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       app.live.ensure_source(app.warp_renderer(), s.face);
       neutral.compose([&](const gl::ViewTransform& t) {
-        app.warp_renderer().draw_source(t, neutral.view.scale < 1.0f);
+        app.warp_renderer().draw_source(app.live.texture_view(t), neutral.view.scale < 1.0f);
         gl::OverlayScene scene;
         scene.points = s.edit.points;
         gl::OverlayOptions o = options;
@@ -159,10 +159,11 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       synthesized.compose([&](const gl::ViewTransform& t) {
         if (!ok) {
-          if (app.live.has_source(s.face)) app.warp_renderer().draw_source(t, synthesized.view.scale < 1.0f);
+          if (app.live.has_source(s.face))
+            app.warp_renderer().draw_source(app.live.texture_view(t), synthesized.view.scale < 1.0f);
           return;
         }
-        app.warp_renderer().draw_result(t, synthesized.view.scale < 1.0f);
+        app.warp_renderer().draw_result(app.live.texture_view(t), synthesized.view.scale < 1.0f);
         gl::OverlayScene scene;
         scene.points = app.live.synthesized();
         scene.mesh_vertices = app.live.moved();

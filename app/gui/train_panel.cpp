@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include <imgui.h>
 
@@ -67,12 +68,21 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
       options.auto_sigma = false;
     }
     const auto samples = s.edit.training.training_samples(*s.schema);
-    TrainResult result = train_model(samples, options, s.training_doc.path.string());
-    app.new_model(std::move(result));
-    sigma = static_cast<float>(s.model.report->sigma);
-    const auto it = std::find(kinds.begin(), kinds.end(), options.kind);
-    if (it != kinds.end()) kind_index = static_cast<int>(it - kinds.begin());
-    s.messages.info("trained " + options.kind + " on " + std::to_string(s.model.samples) + " samples");
+    // A background job (background_job.h): automatic sigma on a large set takes seconds.
+    // The core reports no progress yet: the bar shows the job going on, not how far.
+    const std::string file = s.training_doc.path.string();
+    const bool started = app.job.start("Train " + options.kind, [this, &app, samples, options, file, kinds](JobControl& c) -> JobApply {
+      c.progress(-1, "training on " + std::to_string(samples.size()) + " samples");
+      auto result = std::make_shared<TrainResult>(train_model(samples, options, file));
+      return [this, &app, result, options, kinds] {
+        app.new_model(std::move(*result));
+        sigma = static_cast<float>(app.state.model.report->sigma);
+        const auto it = std::find(kinds.begin(), kinds.end(), options.kind);
+        if (it != kinds.end()) kind_index = static_cast<int>(it - kinds.begin());
+        app.state.messages.info("trained " + options.kind + " on " + std::to_string(app.state.model.samples) + " samples");
+      };
+    });
+    if (!started) throw Error("wait for \"" + app.job.status().name + "\" to finish (or cancel it)");
   } catch (const std::exception& e) {
     // DataError (duplicates, singular system, no samples) and anything else: shown, not thrown.
     last_error = e.what();

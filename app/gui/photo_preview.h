@@ -1,0 +1,26 @@
+#pragma once
+// Very large photos (an 8000x8000 scan is 190 MB as RGB) are shown from a reduced copy:
+// uploading and drawing the full one would stall the window for seconds, and a screen
+// never shows more than a few thousand pixels of it anyway. Points, saves and exports
+// stay in the full photo's pixels; only what is drawn uses the copy.
+
+#include <filesystem>
+
+#include "mien/image.h"
+
+namespace mien::gui {
+
+/// Photos whose longer side is above this are shown from a reduced copy.
+inline constexpr int kDisplayMaxSide = 2048;
+
+/// Photo files this big (bytes) are opened on a worker thread: a JPEG of 1 MB is
+/// typically 10+ megapixels, a second or more to decode here.
+inline constexpr unsigned long long kLargePhotoBytes = 1'000'000;
+bool is_large_photo_file(const std::filesystem::path& photo);
+
+/// `image` shrunk by the smallest whole factor that brings its longer side to at most
+/// `max_side` (each output pixel the mean of a factor x factor block, rounded), or an
+/// empty Image when it fits already. Same channel count.
+Image reduced_copy(const Image& image, int max_side = kDisplayMaxSide);
+
+}  // namespace mien::gui
