@@ -76,6 +76,12 @@ void AnnotatePanel::draw_side(App& app) {
   ImGui::TextWrapped("%s", s.face.image_path.filename().string().c_str());
   ImGui::TextDisabled("%dx%d, saves to %s", s.face.image.width, s.face.image.height,
                       s.face.annotation_path.filename().string().c_str());
+  app.layout.text("face.size", std::to_string(s.face.image.width) + "x" + std::to_string(s.face.image.height));
+  if (!s.face.display.empty()) {  // photo_preview.h
+    ImGui::TextDisabled("shown from a %dx%d copy; points, saves and exports at full size", s.face.display.width,
+                        s.face.display.height);
+    app.layout.text("face.display", std::to_string(s.face.display.width) + "x" + std::to_string(s.face.display.height));
+  }
   ImGui::ProgressBar(static_cast<float>(s.edit.points.size()) / static_cast<float>(s.schema->size()), ImVec2(-1, 0),
                      (std::to_string(s.edit.points.size()) + " / " + std::to_string(s.schema->size()) + " points").c_str());
   const int next = s.next_point();

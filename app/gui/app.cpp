@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "gui/queue_panel.h"
 #include "mien/video_encoder.h"
 #include "mien/defaults.h"
 #include "mien/error.h"
@@ -70,6 +71,7 @@ Shape load_schematic() {
 
 App::App(AppOptions options, double start) : layout(options.layout_file) {
   state.options = std::move(options);
+  if (!state.options.frame_log.empty()) frame_log_ = std::make_unique<FrameLog>(state.options.frame_log);
   state.schema = &Schema::fcp30();
   ffmpeg_available = find_ffmpeg().has_value();
   state.schematic = load_schematic();
@@ -255,6 +257,10 @@ void App::run_pending_script() {
     }
     if (!commands.run(name, arg)) state.messages.error("--exec: unknown or disabled command '" + name + "'");
     if (name == "app.screenshot") return;  // one screenshot per frame
+    if (job.running()) {  // a script is a sequence: what follows sees the job's result
+      script_waits_for_job_ = true;
+      return;
+    }
   }
 }
 
@@ -282,6 +288,7 @@ void App::autosave_if_due() {
 void App::update_stats() {
   state.stats.last_frame_ms = (now - last_frame_time_) * 1000.0;
   last_frame_time_ = now;
+  if (frame_log_) frame_log_->add(frame_index_, state.stats.last_frame_ms, job.running(), job.status().fraction, now);
 }
 
 void App::note_frame_cost(double ms) {

@@ -29,12 +29,15 @@
 #include "gui/commands.h"
 #include "gui/documents.h"
 #include "gui/file_dialog.h"
+#include "gui/frame_log.h"
 #include "gui/layout_report.h"
 #include "gui/live_warp.h"
 #include "gui/panels.h"
 #include "mien/model.h"
 
 namespace mien::gui {
+
+struct QueueThumbnails;
 
 class App {
  public:
@@ -161,6 +164,7 @@ class App {
   MixPanel mix_panel;
   TeachPanel teach_panel;
   BackgroundJob job;  ///< the one long task running off the UI thread (background_job.h)
+  std::unique_ptr<QueueThumbnails> thumbnails;  ///< the queue strip's (queue_panel.h); made when first drawn
   bool ffmpeg_available = false;
   double now = 0.0;  ///< the clock at the start of this frame (seconds)
   /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
@@ -189,6 +193,7 @@ class App {
   std::string screenshot_path_;
   bool exit_now_ = false;
   double last_frame_time_ = 0.0;
+  std::unique_ptr<FrameLog> frame_log_;
 };
 
 }  // namespace mien::gui

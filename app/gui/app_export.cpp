@@ -19,6 +19,24 @@ namespace mien::gui {
 namespace fs = std::filesystem;
 
 void App::export_frame(const fs::path& path) {
+  if (!state.face.display.empty() && state.face_complete() && state.model.model) {
+    // The GPU holds the reduced copy of a very large photo (photo_preview.h): the
+    // export is rendered at full size on the CPU, off the window's thread.
+    auto photo = std::make_shared<const Image>(state.face.image);
+    std::shared_ptr<const ExpressionModel> model = model_from_json(state.model.model->to_json());
+    const Shape points = state.edit.points;
+    const EmotionVector emotion = MixPanel::shown_emotion(*this);
+    SynthesisOptions options;
+    options.warp = state.mix.warp;
+    const bool started = job.start("Export frame", [this, photo, model, points, emotion, options, path](JobControl& c) -> JobApply {
+      c.progress(-1, "warping " + std::to_string(photo->width) + "x" + std::to_string(photo->height));
+      const FaceRig rig = build_face_rig(points, photo->width, photo->height, options);
+      save_png(path, render_face(*photo, rig, synthesize_face(rig, *model, emotion)));
+      return [this, path] { state.messages.info("exported " + path.string()); };
+    });
+    if (!started) state.messages.error("export frame: wait for \"" + job.status().name + "\" to finish (or cancel it)");
+    return;
+  }
   try {
     gl::WarpRenderer& warp = warp_renderer();
     if (!live.update(warp, state.face, state.edit.points, state.model, MixPanel::shown_emotion(*this), false))

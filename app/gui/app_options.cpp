@@ -27,6 +27,7 @@ std::string app_usage() {
          "  --no-autosave        never write <name>.autosave.json\n"
          "  --print-layout FILE  keep FILE updated with the image views and widget rects (JSON)\n"
          "  --stats              print frame and warp times once a second\n"
+         "  --frame-log FILE     write every frame's interval (and the background job's progress) to FILE\n"
          "  --exec \"CMD;CMD ARG\" run app commands (see Help > Commands) after start-up\n"
          "  --empty              do not open the bundled face when no file is given\n";
 }
@@ -53,6 +54,8 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
       o.layout_file = value("--print-layout");
     } else if (a == "--stats") {
       o.stats = true;
+    } else if (a == "--frame-log") {
+      o.frame_log = value("--frame-log");
     } else if (a == "--exec") {
       o.exec = value("--exec");
     } else if (a == "--view") {

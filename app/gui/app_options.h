@@ -16,6 +16,7 @@ struct AppOptions {
   bool autosave = true;              ///< --no-autosave: never write <name>.autosave.json
   std::string layout_file;           ///< --print-layout FILE: image-view rects and widget rects as JSON
   bool stats = false;                ///< --stats: print frame times once a second
+  std::string frame_log;             ///< --frame-log FILE: every frame's interval (frame_log.h)
   std::string exec;                  ///< --exec "cmd;cmd arg;...": commands run after the first frames
   std::string start_view;            ///< --view annotate|train|mix|teach
   bool no_default_face = false;      ///< --empty: start without the bundled face

@@ -3,7 +3,18 @@
 #include <algorithm>
 #include <exception>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace mien::gui {
+
+void lower_this_thread_priority() {
+  // The window's thread must win the CPU over the work it waits for (on a busy machine
+  // a worker at the same priority delays frames by 100 ms and more). Linux: nice is
+  // per thread. Failing to lower it is harmless.
+  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 19);
+}
 
 void JobControl::progress(double fraction, const std::string& message) {
   std::lock_guard lock(mutex_);
@@ -32,6 +43,7 @@ bool BackgroundJob::start(std::string name, Work work) {
   result_ = {};
   error_.clear();
   worker_ = std::thread([this, work = std::move(work), control = control_.get()] {
+    lower_this_thread_priority();
     try {
       result_ = work(*control);
     } catch (const std::exception& e) {

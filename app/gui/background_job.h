@@ -58,6 +58,9 @@ struct JobOutcome {
   double seconds = 0.0;      ///< wall time, start to the result applied
 };
 
+/// Gives the calling thread the lowest CPU priority (workers: the UI thread goes first).
+void lower_this_thread_priority();
+
 class BackgroundJob {
  public:
   /// The work: runs on a worker thread, returns the apply for the UI thread (may be empty).

@@ -63,6 +63,11 @@ QueueExportReport export_queue(const std::vector<QueueExportFace>& faces, const 
     fs::create_directories(target, ec);
     if (ec) throw FileError(target.string(), "cannot create the folder: " + ec.message());
   }
+  if (!per_face && target.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec) throw FileError(target.string(), "cannot create its folder: " + ec.message());
+  }
   std::string csv = csv_header(schema);
   TrainingSet set;
   set.description = "exported from a mien queue of " + std::to_string(faces.size()) + " photos";

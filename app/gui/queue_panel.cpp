@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
+#include <memory>
 #include <optional>
 
+#include <glad/gl.h>
 #include <imgui.h>
 
 #include "gui/app.h"
@@ -27,9 +30,36 @@ ImU32 state_colour(FaceState s) {
   return IM_COL32(255, 255, 255, 255);
 }
 
+/// Uploads the thumbnails that are ready; returns the texture of `photo` (0 while it is made).
+unsigned thumbnail_texture(QueueThumbnails& t, const std::filesystem::path& photo) {
+  for (auto& [path, image] : t.cache.take_ready()) {
+    unsigned id = 0;
+    if (!image.empty()) {
+      glGenTextures(1, &id);
+      glBindTexture(GL_TEXTURE_2D, id);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+      glBindTexture(GL_TEXTURE_2D, 0);
+      t.sizes[path] = {image.width, image.height};
+    }
+    t.textures[path] = id;
+  }
+  auto it = t.textures.find(photo);
+  if (it != t.textures.end()) return it->second;
+  t.cache.request(photo);
+  return 0;
+}
+
 }  // namespace
 
-float queue_strip_height(const App& app) { return app.state.queue.empty() ? 0.0f : 58.0f; }
+QueueThumbnails::~QueueThumbnails() {
+  for (const auto& [path, id] : textures)
+    if (id) glDeleteTextures(1, &id);
+}
+
+float queue_strip_height(const App& app) { return app.state.queue.empty() ? 0.0f : 64.0f; }
 
 void draw_queue_strip(App& app) {
   FaceQueue& q = app.state.queue;
@@ -37,7 +67,9 @@ void draw_queue_strip(App& app) {
   const float h = queue_strip_height(app);
   ImGui::BeginChild("queue.strip", ImVec2(0, h), false, ImGuiWindowFlags_HorizontalScrollbar);
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  const float tile_w = 92.0f, tile_h = 36.0f;
+  if (!app.thumbnails) app.thumbnails = std::make_unique<QueueThumbnails>();
+  const float thumb = 44.0f;  // the thumbnail's box; the cache makes 64 px ones
+  const float tile_w = thumb + 96.0f, tile_h = thumb + 4.0f;
   std::optional<std::size_t> go;
   for (std::size_t i = 0; i < q.size(); ++i) {
     const QueueItem& it = q.item(i);
@@ -48,13 +80,21 @@ void draw_queue_strip(App& app) {
     const bool open = q.current() == static_cast<int>(i);
     draw->AddRectFilled(at, ImVec2(at.x + tile_w, at.y + tile_h), IM_COL32(36, 36, 42, 255), 3.0f);
     draw->AddRectFilled(at, ImVec2(at.x + 6, at.y + tile_h), state_colour(it.state), 3.0f);
+    if (const unsigned tex = thumbnail_texture(*app.thumbnails, it.photo)) {
+      const auto [w, h] = app.thumbnails->sizes[it.photo];
+      const float s = thumb / static_cast<float>(std::max(w, h));
+      const ImVec2 min(at.x + 8 + (thumb - w * s) / 2, at.y + 2 + (thumb - h * s) / 2);
+      draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), min, ImVec2(min.x + w * s, min.y + h * s));
+    }
     if (open) draw->AddRect(at, ImVec2(at.x + tile_w, at.y + tile_h), IM_COL32(255, 60, 230, 255), 3.0f, 0, 2.0f);
+    const float tx = at.x + thumb + 12;
     char line[64];
     std::snprintf(line, sizeof line, "%zu  %zu/30", i + 1, it.points);
-    draw->AddText(ImVec2(at.x + 10, at.y + 2), IM_COL32(230, 230, 230, 255), line);
+    draw->AddText(ImVec2(tx, at.y + 2), IM_COL32(230, 230, 230, 255), line);
+    draw->AddText(ImVec2(tx, at.y + 16), state_colour(it.state), face_state_name(it.state));
     std::string name = it.photo.stem().string();
     if (name.size() > 11) name = name.substr(0, 10) + "~";
-    draw->AddText(ImVec2(at.x + 10, at.y + 18), IM_COL32(170, 170, 180, 255), name.c_str());
+    draw->AddText(ImVec2(tx, at.y + 30), IM_COL32(170, 170, 180, 255), name.c_str());
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s\n%s, %zu points", it.photo.filename().string().c_str(), face_state_name(it.state), it.points);
     if (open && ImGui::IsWindowAppearing()) ImGui::SetScrollHereX(0.5f);
@@ -77,12 +117,16 @@ void draw_queue_side(App& app) {
   ImGui::ProgressBar(done, ImVec2(-1, 0), q.counter_text().c_str());
   app.layout.text("queue.counter", q.counter_text());
   app.layout.value("queue.current", cur);
+  app.layout.value("queue.size", static_cast<double>(q.size()));
+  app.layout.value("queue.done", static_cast<double>(q.finished()));
+  app.layout.value("queue.auto_placed", static_cast<double>(q.count(FaceState::auto_placed)));
   if (cur >= 0) app.layout.text("queue.state", face_state_name(q.item(static_cast<std::size_t>(cur)).state));
   ImGui::BeginDisabled(!q.previous());
   if (ImGui::Button(app.commands.label_with_shortcut("< Previous", "queue.previous").c_str())) app.commands.run("queue.previous");
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button(app.commands.label_with_shortcut("Next >", "queue.next").c_str())) app.commands.run("queue.next");
+  app.layout.item("queue.next");
   ImGui::SameLine();
   const bool reviewed = cur >= 0 && q.item(static_cast<std::size_t>(cur)).state == FaceState::reviewed;
   if (ImGui::Button(reviewed ? "Unmark reviewed" : "Reviewed")) app.commands.run("queue.review");
@@ -92,6 +136,7 @@ void draw_queue_side(App& app) {
     s.queue_start = static_cast<QueueStart>(start);
   ImGui::BeginDisabled(app.job.running());
   if (ImGui::Button("Auto-place all")) app.commands.run("queue.auto-place-all");
+  app.layout.item("queue.auto-place-all");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("dlib places the 30 points on every face that has none yet");
   ImGui::SameLine();
   if (ImGui::Button("Export...")) ImGui::OpenPopup("queue.export");

@@ -1,9 +1,24 @@
 #pragma once
 // The face queue and the background job on screen (queue_panel.cpp).
 
+#include <filesystem>
+#include <map>
+
+#include "gui/thumbnail_cache.h"
+
 namespace mien::gui {
 
 class App;
+
+/// The strip's thumbnails: made off the UI thread, uploaded as GL textures when ready.
+/// Made by the first strip drawn (inside the window's GL context; a headless App never
+/// has one) and released with the App, in that context.
+struct QueueThumbnails {
+  ThumbnailCache cache;
+  std::map<std::filesystem::path, unsigned> textures;  ///< GL texture names; 0 = unreadable photo
+  std::map<std::filesystem::path, std::pair<int, int>> sizes;
+  ~QueueThumbnails();
+};
 
 /// Height the strip takes over Annotate's photo (0 without a queue).
 float queue_strip_height(const App& app);

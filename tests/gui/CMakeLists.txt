@@ -18,4 +18,8 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(mix_smooth gui_mix_smooth.py 240)
   # Auto-place (dlib) by command.
   mien_gui_test(auto_place gui_auto_place.py 240)
+  # A folder of five London photos as a queue: batch Auto-place, PgDn, one point moved, 5 of 5 done.
+  mien_gui_test(queue_folder gui_queue_folder.py 300)
+  # Opening an 8000x8000 photo: the window keeps drawing (no frame over 100 ms) and shows progress.
+  mien_gui_test(large_photo gui_large_photo.py 300)
 endif()

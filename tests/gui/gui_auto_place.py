@@ -20,7 +20,7 @@ def inner(mien, assets):
     work = guilib.work_dir("auto")
     photo = os.path.join(work, "face.png")
     shutil.copy(os.path.join(assets, "faces", "astronaut.png"), photo)
-    args = [photo, "--no-autosave-prompt", "--exec", "wait 1; edit.auto-place; wait 1; file.save; wait 1; file.quit-discard"]
+    args = [photo, "--no-autosave-prompt", "--exec", "wait 1; edit.auto-place; wait-job; wait 1; file.save; wait 1; file.quit-discard"]
     with guilib.GuiApp(mien, args, work, env=guilib.app_env(work, assets), wait_window=False) as app:
         app.quit(keys=None, timeout=120)
         log = app.log_text()
