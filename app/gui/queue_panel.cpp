@@ -182,6 +182,7 @@ bool draw_job_bar(App& app) {
   ImGui::ProgressBar(shown, ImVec2(std::max(120.0f, ImGui::GetContentRegionAvail().x - 90.0f), 0), text);
   app.layout.item("job.progress");
   app.layout.text("job", st.name);
+  app.layout.text("job.message", st.message);
   app.layout.value("job.fraction", st.fraction);
   ImGui::SameLine();
   ImGui::BeginDisabled(st.cancelling);
