@@ -28,6 +28,7 @@ void App::export_frame(const fs::path& path) {
     const EmotionVector emotion = MixPanel::shown_emotion(*this);
     SynthesisOptions options;
     options.warp = state.mix.warp;
+    options.expression_texture = state.mix.expression_texture;
     const bool started = job.start("Export frame", [this, photo, model, points, emotion, options, path](JobControl& c) -> JobApply {
       c.progress(-1, "warping " + std::to_string(photo->width) + "x" + std::to_string(photo->height));
       const FaceRig rig = build_face_rig(points, photo->width, photo->height, options);
@@ -63,6 +64,7 @@ void App::export_animation(const fs::path& folder) {
   const int count = std::max(2, state.mix.export_frames);
   SynthesisOptions options;
   options.warp = state.mix.warp;
+  options.expression_texture = state.mix.expression_texture;
   const bool ffmpeg = ffmpeg_available;
   const bool started = job.start("Export animation", [this, photo, model, points, target, count, options, ffmpeg,
                                                       folder](JobControl& c) -> JobApply {
