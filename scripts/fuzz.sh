@@ -5,6 +5,8 @@
 #   MIEN_FUZZ_BUILD=dir   build directory (default build-fuzz)
 #   MIEN_FUZZ_RUNS=N      stop each parser after N executions (or SECONDS, whichever first)
 #   MIEN_FUZZ_JOBS=N      parsers run side by side (default 1)
+#   MIEN_FUZZ_TIMEOUT=S   one input taking longer is a finding (default 10 s; on a shared
+#                         machine at load 16 a 2 KB training set once took 14 s under ASan)
 # New interesting inputs go to a scratch corpus, never into the repository's seeds.
 # A crash leaves its input in $build/fuzz-artifacts/<parser>/ and the script fails:
 # add that input to tests/fuzz/crashes/<parser>/ when fixing it (the replay test keeps it).
@@ -32,7 +34,7 @@ run_one() {
   [ -n "${MIEN_FUZZ_RUNS:-}" ] && limit+=(-runs="$MIEN_FUZZ_RUNS")  # whichever comes first
   local log="$build/fuzz-$parser.log"
   if MIEN_ASSETS="$PWD/assets" ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/fuzz_$parser" "$scratch" \
-       "tests/fuzz/corpus/$parser" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+       "tests/fuzz/corpus/$parser" "${limit[@]}" -timeout="${MIEN_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="$artifacts" -print_final_stats=1 > "$log" 2>&1; then
     local runs
     runs=$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}')
