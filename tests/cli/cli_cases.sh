@@ -125,6 +125,26 @@ smooth_warp)
     expect 0 "$MIEN" synth --warp smooth --emotion happy=0.7,surprised=0.5 -o "$work/cpu.png"
     expect 0 "$IMGDIFF" "$work/cpu.png" "$work/gl.png" --max-diff 2; echo "$out"
   fi ;;
+expression_texture)
+  # The folds drawn over the warp (expression_texture.h): --no-texture leaves them out;
+  # with them angry darkens the brows' and eyes' box (FCP 4-14: the frown between the
+  # brows, the shaded upper lids) on top of the warp, nothing outside the face changes,
+  # the neutral face stays exact, and the GPU draws them as the CPU does.
+  expect 0 "$MIEN" synth --emotion angry=1 -o "$work/angry.png"
+  expect 0 "$MIEN" synth --emotion angry=1 --no-texture -o "$work/plain.png"
+  expect 1 "$IMGDIFF" "$work/angry.png" "$work/plain.png" --max-diff 0; echo "$out"
+  expect 0 "$IMGDIFF" "$work/plain.png" "$work/angry.png" --around "$fcp" --points 4-14 --pad 0 --min-mean-diff 2; echo "$out"
+  expect 0 "$IMGDIFF" "$work/plain.png" "$work/angry.png" --region 0,0,60,60 --max-diff 0
+  expect 0 "$MIEN" synth -o "$work/neutral.png"
+  expect 0 "$IMGDIFF" "$face" "$work/neutral.png" --max-diff 0; echo "$out"
+  expect 0 "$MIEN" sheet --no-texture -o "$work/sheet.png"
+  [ -s "$work/sheet.png" ] || fail "no sheet written with --no-texture"
+  expect 0 "$MIEN" synth --emotion angry=1 --backend gl -o "$work/gl.png"
+  if grep -q "warning" <<<"$out"; then
+    echo "note: no GL here, the texture's CPU/GPU comparison was not run"
+  else
+    expect 0 "$IMGDIFF" "$work/angry.png" "$work/gl.png" --max-diff 2; echo "$out"
+  fi ;;
 bad_input)
   expect 1 "$MIEN" synth --face "$work/missing.png" --fcp "$fcp" -o "$work/out.png"; contains "missing.png"
   head -c 200 "$face" > "$work/truncated.png"
