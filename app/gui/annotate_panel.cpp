@@ -11,12 +11,19 @@
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
 #include "gui/queue_panel.h"
+#include "gui/placement_guide.h"
+#include "gui/point_labels.h"
 
 namespace mien::gui {
 namespace {
 
 constexpr float kPickRadius = 8.0f;     // screen points: how close a press must be to grab a point
 constexpr float kDragThreshold = 3.0f;  // screen points: below this a press+release is a click
+// Screen points: a next point whose nearest neighbour in its group is closer than this
+// at fit zoom lies in a crowded region (the mouth: lip points 2-8 px apart on a 675 px
+// photo); the view then zooms to that group.
+constexpr double kCrowdedSpacing = 14.0;
+constexpr double kLabelGap = 12.0;      // screen points between the cursor and a name
 
 float distance(ImVec2 a, ImVec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -97,6 +104,10 @@ void AnnotatePanel::draw_side(App& app) {
     ImGui::TextWrapped("Drag a point to move it; select it and press the arrow keys to nudge it; R re-places it.");
   }
   draw_schematic_face(app, next, ImVec2(ImGui::GetContentRegionAvail().x, 200));
+  if (s.annotate.hovered >= 0) {  // the hovered point's description (its name is by the cursor)
+    const SchemaPoint& h = s.schema->point(static_cast<std::size_t>(s.annotate.hovered));
+    ImGui::TextWrapped("Under the cursor: #%d %s, %s", s.annotate.hovered, h.name.c_str(), h.where.c_str());
+  }
   if (s.annotate.replace >= 0 && ImGui::Button("Cancel re-place")) s.annotate.replace = -1;
 
   if (s.annotate.selected >= 0 && s.annotate.selected < static_cast<int>(s.edit.points.size())) {
@@ -147,6 +158,28 @@ void AnnotatePanel::draw_side(App& app) {
       if (ImGui::Selectable(label.c_str(), s.annotate.selected == static_cast<int>(i)) && placed)
         s.annotate.selected = static_cast<int>(i);
     }
+  }
+}
+
+void AnnotatePanel::auto_zoom(App& app) {
+  AppState& s = app.state;
+  if (zoom_for_photo != s.face.image_revision) {
+    zoom_for_photo = s.face.image_revision;
+    zoom_for_next = -2;
+    auto_zoomed = false;
+  }
+  const int next = s.next_point();
+  if (next == zoom_for_next) return;
+  zoom_for_next = next;
+  if (!s.point_display.auto_zoom) return;
+  const Shape predicted = predict_points(s.schematic, s.edit.points);
+  const auto region = crowded_region(*s.schema, s.edit.points, predicted, next, image.view.fit_scale(), kCrowdedSpacing);
+  if (region) {
+    if (!auto_zoomed) image.view.zoom_to(region->min, region->max);  // once per region: the user may zoom out
+    auto_zoomed = true;
+  } else if (auto_zoomed) {
+    image.view.fit();
+    auto_zoomed = false;
   }
 }
 
@@ -224,6 +257,11 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
     s.annotate.selected = hover;
     s.annotate.replace = hover;
   }
+  // After this frame's clicks, so the layout report and the drawing show the zoom the
+  // next click will be aimed with.
+  auto_zoom(app);
+  app.layout.view("annotate", image.view);
+  app.layout.value("annotate.auto_zoomed", auto_zoomed ? 1 : 0);
   if (std::any_of(app.key_events().begin(), app.key_events().end(),
                   [](const App::KeyEvent& k) { return k.key == GLFW_KEY_ESCAPE; })) {
     s.annotate.replace = -1;
@@ -265,17 +303,32 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
     s.messages.error(e.what());
   }
 
-  // Names on hover, and the next point's name by the cursor.
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw_point_labels(draw, image.view, *s.schema, points, {s.point_display.numbers, s.point_display.contours});
+
+  // The hovered point's name, or the next point's, by the cursor: on the side of it with
+  // the fewest points (placement_guide.h), so the name hides neither the spot being
+  // clicked nor the neighbours (a tooltip below-right covered half the mouth).
+  std::string name;
+  ImU32 colour = IM_COL32(255, 120, 240, 255);
   if (s.annotate.hovered >= 0) {
-    const SchemaPoint& p = s.schema->point(static_cast<std::size_t>(s.annotate.hovered));
-    ImGui::SetTooltip("#%d %s\n%s", s.annotate.hovered, p.name.c_str(), p.where.c_str());
+    name = "#" + std::to_string(s.annotate.hovered) + " " + s.schema->point(static_cast<std::size_t>(s.annotate.hovered)).name;
+    colour = IM_COL32(255, 255, 255, 255);
   } else if (hovered && !navigating && s.next_point() >= 0) {
-    const SchemaPoint& p = s.schema->point(static_cast<std::size_t>(s.next_point()));
-    const ImVec2 at(io.MousePos.x + 14, io.MousePos.y + 10);
-    draw->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + ImGui::CalcTextSize(p.name.c_str()).x + 2, at.y + 15),
-                        IM_COL32(0, 0, 0, 160));
-    draw->AddText(at, IM_COL32(255, 120, 240, 255), p.name.c_str());
+    name = s.schema->point(static_cast<std::size_t>(s.next_point())).name;
+  }
+  if (!name.empty()) {
+    std::vector<Vec2> near;
+    for (const Vec2& p : points) {
+      const ImVec2 q = image.view.to_screen(p);
+      if (std::abs(q.x - io.MousePos.x) < 300 && std::abs(q.y - io.MousePos.y) < 100) near.push_back(Vec2(q.x, q.y));
+    }
+    const ImVec2 text = ImGui::CalcTextSize(name.c_str());
+    const Vec2 at = label_position(Vec2(io.MousePos.x, io.MousePos.y), Vec2(text.x + 4, text.y + 2), near, kLabelGap);
+    const ImVec2 a(static_cast<float>(at.x), static_cast<float>(at.y));
+    draw->AddRectFilled(a, ImVec2(a.x + text.x + 4, a.y + text.y + 2), IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->AddText(ImVec2(a.x + 2, a.y + 1), colour, name.c_str());
+    app.layout.rect("annotate.label", a, ImVec2(text.x + 4, text.y + 2));
   }
 }
 

@@ -44,6 +44,16 @@ int AppState::next_point() const {
   return edit.points.size() < schema->size() ? static_cast<int>(edit.points.size()) : -1;
 }
 
+const FaceDocument& AppState::mix_face() const {
+  return face.linked_to_training() && face.training_entry >= 0 && subject_neutral.has_image() ? subject_neutral : face;
+}
+
+const Shape& AppState::mix_points() const {
+  if (&mix_face() == &subject_neutral && face.training_subject < static_cast<int>(edit.training.subjects.size()))
+    return edit.training.subjects[static_cast<std::size_t>(face.training_subject)].neutral.points;
+  return edit.points;
+}
+
 namespace {
 
 /// The bundled face's points scaled into [0,1]^2: the template of the schematic face.
@@ -112,6 +122,7 @@ std::string App::title() const {
   if (state.face.has_image())
     name = state.face.image_path.filename().string() + (state.face_dirty() ? " *" : "") + " - mien";
   if (state.training_dirty()) name += " (training set *)";
+  if (state.model.unsaved) name += " (model *)";
   return name;
 }
 
@@ -146,6 +157,7 @@ void App::new_model(TrainResult result) {
   state.model.report = result.report;
   state.model.notes = result.notes;
   state.model.samples = result.samples;
+  state.model.unsaved = true;
   ++state.model.revision;
 }
 
@@ -185,6 +197,7 @@ void App::edit_session(const std::string& label, bool started, bool finished, bo
 void App::dispatch_keys(bool blocked, bool text_input) {
   keys_.swap(key_queue_);
   key_queue_.clear();
+  had_keys_ = !keys_.empty();
   frame_start_training_revision_ = state.edit.training_revision;
   if (blocked) return;
   std::vector<KeyEvent> rest;
@@ -210,7 +223,7 @@ void App::on_close_requested() {
 }
 
 bool App::busy() const {
-  return job.running() || state.mix.playing || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
+  return job.running() || state.mix.playing || unsaved_prompt || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
 }
 
 void App::begin_frame(double t) {
@@ -295,8 +308,12 @@ void App::note_frame_cost(double ms) {
   FrameStats& st = state.stats;
   st.cost_ms = ms;
   // Only frames that redrew the warp count: idle frames (waiting for events) would
-  // make the average meaningless.
-  if (live.warped_this_frame()) {
+  // make the average meaningless; nor does a frame that exported (seconds of work
+  // that are not drawing).
+  if (st.exclude_frame) {
+    st.exclude_frame = false;
+  } else if (live.warped_this_frame()) {
+    st.last_warp_time = now;
     ++st.frames_in_window;
     st.window_sum += st.last_frame_ms;
     st.window_max = std::max(st.window_max, st.last_frame_ms);

@@ -77,6 +77,10 @@ class App {
   /// with Ctrl count. The keys no binding took stay in key_events() for the panels.
   void dispatch_keys(bool blocked, bool text_input);
   const std::vector<KeyEvent>& key_events() const { return keys_; }
+  /// True when this frame had key presses (bound or not): the loop then draws a few
+  /// more frames at once, so what a key opened (the quit question) appears without
+  /// waiting for the next event.
+  bool had_keys() const { return had_keys_; }
 
   // ---- edits (undo) ----
   /// Records the state before an edit named `label` (one undo step).
@@ -98,7 +102,15 @@ class App {
   /// The command line's files: a folder, or several photos, become a queue (app_queue.cpp).
   void open_startup_files(const std::vector<std::string>& files);
   void open_face(LoadedFace loaded);
+  /// Ctrl+S: what the current view edits and nothing else (Annotate, Mix, Teach: the
+  /// open face's annotation; Train: the training set).
+  void save_current_view();
+  /// Everything unsaved (the quit question's "Save and quit"): the annotation, the
+  /// training set, the trained model; true when nothing is left unsaved.
   bool save_all();
+  bool save_face();      ///< the annotation (Save As for the bundled face); true when saved
+  bool save_training();  ///< the training set (asks where when never saved); true when saved
+  void save_model_as(const std::filesystem::path& path);
   void save_face_as(const std::filesystem::path& path);
   void save_training_as(const std::filesystem::path& path);
   void load_model_file(const std::filesystem::path& path);
@@ -184,6 +196,7 @@ class App {
   std::unique_ptr<gl::OverlayRenderer> overlay_;
   std::vector<KeyEvent> key_queue_;
   std::vector<KeyEvent> keys_;
+  bool had_keys_ = false;
   std::optional<Editable> session_before_;
   int frame_start_training_revision_ = 0;
   std::deque<std::pair<std::string, std::string>> script_;

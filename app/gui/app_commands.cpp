@@ -3,6 +3,7 @@
 // it does; the menus, the keys and --exec scripts all run commands by name. A command
 // given an argument acts on it directly (scripts, tests); without one it asks with the
 // file dialog where it needs a file.
+#include <sstream>
 #include <system_error>
 
 #include "detect/landmark_detector.h"
@@ -53,7 +54,7 @@ void App::register_commands() {
 
   // ---- File
   add("file.open", "Open...", {ctrl(GLFW_KEY_O)}, with_file("Open", FileDialog::Mode::open, kOpenExtensions, open));
-  add("file.save", "Save", {ctrl(GLFW_KEY_S)}, [this](const std::string&) { save_all(); },
+  add("file.save", "Save", {ctrl(GLFW_KEY_S)}, [this](const std::string&) { save_current_view(); },
       [this] { return state.face.has_image() || state.training_doc.loaded; });
   add("file.save-as", "Save annotation as...", {ctrl_shift(GLFW_KEY_S)},
       with_file("Save annotation as", FileDialog::Mode::save, {".json"}, [this](const fs::path& p) { save_face_as(p); },
@@ -125,6 +126,14 @@ void App::register_commands() {
   add("view.points", "Show points", {}, [this](const std::string&) { state.mix.show_points = !state.mix.show_points; });
   add("view.mesh", "Show mesh", {}, [this](const std::string&) { state.mix.show_mesh = !state.mix.show_mesh; });
   add("view.arrows", "Show arrows", {}, [this](const std::string&) { state.mix.show_arrows = !state.mix.show_arrows; });
+  add("view.point-numbers", "Point numbers", {},
+      [this](const std::string&) { state.point_display.numbers = !state.point_display.numbers; });
+  add("view.contours", "Contour lines", {},
+      [this](const std::string&) { state.point_display.contours = !state.point_display.contours; });
+  add("view.auto-zoom", "Zoom to crowded points while placing", {},
+      [this](const std::string&) { state.point_display.auto_zoom = !state.point_display.auto_zoom; });
+  add("view.side-panel", "Side panel", {ctrl(GLFW_KEY_B)},
+      [this](const std::string&) { state.side.collapsed = !state.side.collapsed; });
 
   // ---- Mix
   add("mix.reset", "Neutral (all sliders 0)", {key(GLFW_KEY_0)}, [this](const std::string&) {
@@ -186,22 +195,48 @@ void App::register_commands() {
       with_file("Save training set", FileDialog::Mode::save, {".json"},
                 [this](const fs::path& p) { save_training_as(p); }, [] { return std::string("training.json"); }),
       has_training);
+  // "S E happy=1": label subject S's expressive photo E (0-based) as the CLI's
+  // --emotion text says (scripts and tests; the Train view's sliders do the same).
+  add("train.label", "Label an expressive photo (S E happy=1)", {}, [this](const std::string& arg) {
+    try {
+      std::istringstream in(arg);
+      int subject = -1, entry = -1;
+      std::string text;
+      in >> subject >> entry >> text;
+      auto& subjects = state.edit.training.subjects;
+      if (text.empty()) throw Error("expected 'SUBJECT ENTRY EMOTION', e.g. '0 0 happy=1', got '" + arg + "'");
+      if (subject < 0 || subject >= static_cast<int>(subjects.size()) || entry < 0 ||
+          entry >= static_cast<int>(subjects[static_cast<std::size_t>(subject)].expressive.size()))
+        throw Error("there is no expressive photo " + std::to_string(entry) + " of subject " + std::to_string(subject));
+      const EmotionVector e = parse_emotion(text);  // kLabelRange is kEmotionRange from 0 up: the same rule
+      record("label photo");
+      ExpressiveEntry& photo = subjects[static_cast<std::size_t>(subject)].expressive[static_cast<std::size_t>(entry)];
+      photo.emotion = e;
+      photo.labelled = true;
+      training_changed();
+    } catch (const std::exception& e) {
+      state.messages.error(std::string("train.label: ") + e.what());
+    }
+  }, has_training);
   add("train.run", "Train model", {}, [this](const std::string& arg) { train_panel.train(*this, arg); }, has_training);
   add("model.load", "Load model...", {},
       with_file("Load model", FileDialog::Mode::open, {".json"}, [this](const fs::path& p) { load_model_file(p); }));
   add("model.save", "Save model...", {},
-      with_file("Save model", FileDialog::Mode::save, {".json"},
-                [this](const fs::path& p) {
-                  try {
-                    save_model(p, *state.model.model);
-                    state.model.label = p.filename().string();
-                    state.messages.info("saved model " + p.string());
-                  } catch (const std::exception& e) {
-                    state.messages.error(e.what());
-                  }
-                },
+      with_file("Save model", FileDialog::Mode::save, {".json"}, [this](const fs::path& p) { save_model_as(p); },
                 [this] { return state.model.model->kind() + ".json"; }),
       [this] { return state.model.model != nullptr; });
+  // The bundled models, one menu item each (no path to type): the default first.
+  for (const std::string kind : {"", "rbn1", "rbn2"}) {
+    const std::string file = kind.empty() ? std::string(kDefaultModel) : "models/" + kind + ".json";
+    const std::string shown = fs::path(file).stem().string();
+    add(kind.empty() ? "model.use-bundled" : "model.use-bundled-" + kind,
+        kind.empty() ? "Use bundled model (" + shown + ", the default)" : "Use bundled " + shown + " model", {},
+        [this, file](const std::string&) {
+          if (state.model.unsaved) state.messages.info("the trained model was replaced without being saved");
+          load_model_file(asset_path(file));
+          if (state.model.model) state.model.label = fs::path(file).filename().string() + " (bundled)";
+        });
+  }
   add("app.screenshot", "Screenshot of the window", {}, [this](const std::string& arg) {
     screenshot_path_ = arg.empty() ? "mien-screenshot.png" : arg;
   });

@@ -19,12 +19,12 @@ namespace mien::gui {
 namespace fs = std::filesystem;
 
 void App::export_frame(const fs::path& path) {
-  if (!state.face.display.empty() && state.face_complete() && state.model.model) {
+  if (!state.mix_face().display.empty() && state.mix_complete() && state.model.model) {
     // The GPU holds the reduced copy of a very large photo (photo_preview.h): the
     // export is rendered at full size on the CPU, off the window's thread.
-    auto photo = std::make_shared<const Image>(state.face.image);
+    auto photo = std::make_shared<const Image>(state.mix_face().image);  // the subject's neutral, as Mix
     std::shared_ptr<const ExpressionModel> model = model_from_json(state.model.model->to_json());
-    const Shape points = state.edit.points;
+    const Shape points = state.mix_points();
     const EmotionVector emotion = MixPanel::shown_emotion(*this);
     SynthesisOptions options;
     options.warp = state.mix.warp;
@@ -38,9 +38,10 @@ void App::export_frame(const fs::path& path) {
     if (!started) state.messages.error("export frame: wait for \"" + job.status().name + "\" to finish (or cancel it)");
     return;
   }
+  state.stats.exclude_frame = true;  // this frame's time is the export's, not drawing
   try {
     gl::WarpRenderer& warp = warp_renderer();
-    if (!live.update(warp, state.face, state.edit.points, state.model, MixPanel::shown_emotion(*this), false))
+    if (!live.update(warp, state.mix_face(), state.mix_points(), state.model, MixPanel::shown_emotion(*this), false))
       throw Error("nothing to export: " + live.problem());
     save_png(path, warp.read_back());
     state.messages.info("exported " + path.string());
@@ -50,16 +51,16 @@ void App::export_frame(const fs::path& path) {
 }
 
 void App::export_animation(const fs::path& folder) {
-  if (!state.face_complete() || !state.model.model) {
+  if (!state.mix_complete() || !state.model.model) {
     state.messages.error("nothing to animate: the face needs 30 points and a model");
     return;
   }
   // A background job on the CPU renderer (synthesis.h's render_face, which the GL warp
   // matches to 1 grey level): the window keeps drawing, a large photo is exported at
   // full size, and the job has its own copies of the photo, the points and the model.
-  auto photo = std::make_shared<const Image>(state.face.image);
+  auto photo = std::make_shared<const Image>(state.mix_face().image);  // the subject's neutral, as Mix
   std::shared_ptr<const ExpressionModel> model = model_from_json(state.model.model->to_json());
-  const Shape points = state.edit.points;
+  const Shape points = state.mix_points();
   const EmotionVector target = state.edit.mix;
   const int count = std::max(2, state.mix.export_frames);
   SynthesisOptions options;

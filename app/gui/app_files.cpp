@@ -10,6 +10,16 @@
 
 namespace mien::gui {
 namespace fs = std::filesystem;
+namespace {
+
+/// A photo's revision: never reused, even by another App in the same process, so the
+/// renderer re-uploads whenever the photo it shows is another one.
+int next_image_revision() {
+  static int revisions = 0;
+  return ++revisions;
+}
+
+}  // namespace
 
 fs::path App::dialog_dir() const {
   if (state.face.has_image() && !is_bundled(state.face.image_path)) return state.face.image_path.parent_path();
@@ -19,9 +29,8 @@ fs::path App::dialog_dir() const {
 
 void App::open_face(LoadedFace loaded) {
   state.face = std::move(loaded.doc);
-  // Never reused, even by another App in the same process: the renderer re-uploads on a change.
-  static int image_revisions = 0;
-  state.face.image_revision = ++image_revisions;
+  state.subject_neutral = FaceDocument{};  // open_training_photo sets it again for an expressive photo
+  state.face.image_revision = next_image_revision();
   state.edit.points = loaded.points;
   state.annotate = {};
   fit_views();
@@ -31,8 +40,8 @@ void App::open_face(LoadedFace loaded) {
   if (!loaded.autosave.empty() && state.options.autosave_prompt) state.autosave_offer = loaded.autosave.string();
   state.view = state.face_complete() ? (state.view == View::annotate || state.view == View::train ? View::mix : state.view)
                              : View::annotate;
-  state.messages.info("opened " + state.face.image_path.filename().string() + " (" + std::to_string(state.edit.points.size()) +
-                  "/" + std::to_string(state.schema->size()) + " points)");
+  // No point count here: the status bar counts the points as they change.
+  state.messages.info("opened " + state.face.image_path.filename().string());
 }
 
 void App::open_path(const fs::path& path) {
@@ -103,6 +112,7 @@ void App::load_model_file(const fs::path& path) {
     state.model.label = path.filename().string();
     state.model.report.reset();
     state.model.notes.clear();
+    state.model.unsaved = false;
     ++state.model.revision;
     state.messages.info("model " + path.filename().string() + " (" + state.model.model->kind() + ") loaded");
     if (!is_bundled(path)) state.recent.add(path);
@@ -165,62 +175,134 @@ void App::save_training_as(const fs::path& path) {
   }
 }
 
+bool App::save_face() {
+  if (!state.face.has_image()) return true;
+  if (is_bundled(state.face.annotation_path) || state.face.annotation_path.empty()) {
+    if (!state.face_dirty()) return true;
+    commands.run("file.save-as");
+    return false;
+  }
+  try {
+    save_face_annotation(state.face.annotation_path, state.face.image_path, state.edit.points);
+    compact_journal(state.face.annotation_path);
+    state.face.saved_points = state.edit.points;
+    state.messages.info("saved " + state.face.annotation_path.string());
+    return true;
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+    return false;
+  }
+}
+
+bool App::save_training() {
+  if (!state.training_doc.loaded) return true;
+  if (state.training_doc.path.empty() || is_bundled(state.training_doc.path)) {
+    dialog.open("Save training set", FileDialog::Mode::save, {".json"}, dialog_dir(),
+                [this](const fs::path& p) { save_training_as(p); }, "training.json");
+    return false;
+  }
+  save_training_as(state.training_doc.path);
+  return !state.training_dirty();
+}
+
+void App::save_model_as(const fs::path& path) {
+  try {
+    if (!state.model.model) throw Error("no model to save");
+    save_model(path, *state.model.model);
+    state.model.label = path.filename().string();
+    state.model.unsaved = false;
+    state.messages.info("saved model " + path.string());
+  } catch (const std::exception& e) {
+    state.messages.error(e.what());
+  }
+}
+
+void App::save_current_view() {
+  switch (state.view) {
+    case View::train:
+      if (!state.training_doc.loaded) state.messages.info("nothing to save: no training set is open");
+      else save_training();
+      break;
+    case View::annotate:
+    case View::mix:
+    case View::teach:
+      // Annotate edits the open face's points; Mix and Teach show them (and the
+      // sliders, which are not a file). The training set and the model have their own
+      // saves (Train view, Model menu).
+      if (!state.face.has_image()) state.messages.info("nothing to save: no photo is open");
+      else if (state.view != View::annotate && !state.face_dirty())
+        state.messages.info("nothing to save here (the annotation is saved; Model > Save model saves a model)");
+      else save_face();
+      break;
+  }
+}
+
 bool App::save_all() {
   bool all_saved = true;
-  if (state.face.has_image()) {
-    if (is_bundled(state.face.annotation_path) || state.face.annotation_path.empty()) {
-      if (state.face_dirty()) {
-        commands.run("file.save-as");
-        all_saved = false;
-      }
-    } else {
-      try {
-        save_face_annotation(state.face.annotation_path, state.face.image_path, state.edit.points);
-        compact_journal(state.face.annotation_path);
-        state.face.saved_points = state.edit.points;
-        state.messages.info("saved " + state.face.annotation_path.string());
-      } catch (const std::exception& e) {
-        state.messages.error(e.what());
-        all_saved = false;
-      }
-    }
-  }
-  if (state.training_dirty()) {
-    if (state.training_doc.path.empty() || is_bundled(state.training_doc.path)) {
-      dialog.open("Save training set", FileDialog::Mode::save, {".json"}, dialog_dir(),
-                  [this](const fs::path& p) { save_training_as(p); }, "training.json");
-      all_saved = false;
-    } else {
-      save_training_as(state.training_doc.path);
-      all_saved = all_saved && !state.training_dirty();
-    }
+  if (state.face_dirty()) all_saved = save_face() && all_saved;
+  if (state.training_dirty()) all_saved = save_training() && all_saved;
+  // One file dialog at a time: the model asks for its path when nothing else did.
+  if (state.model.unsaved && all_saved) {
+    dialog.open("Save model", FileDialog::Mode::save, {".json"}, dialog_dir(),
+                [this](const fs::path& p) { save_model_as(p); }, state.model.model->kind() + ".json");
+    all_saved = false;
   }
   return all_saved && !state.dirty();
 }
+
+namespace {
+
+/// Where a training photo and its annotation are: paths in the set are relative to
+/// the set's file (or the working folder before it is saved), a photo relative to its
+/// annotation.
+struct TrainingPhotoPaths {
+  fs::path image, annotation;
+};
+
+TrainingPhotoPaths training_photo_paths(const TrainingDocument& doc, const Subject& subject, int entry) {
+  const fs::path base = doc.path.empty() ? fs::current_path() : doc.path.parent_path();
+  const Annotation& a = entry < 0 ? subject.neutral : subject.expressive[static_cast<std::size_t>(entry)].annotation;
+  const fs::path rel = entry < 0 ? subject.neutral_path : subject.expressive[static_cast<std::size_t>(entry)].annotation_path;
+  const fs::path annotation = rel.empty() ? fs::path() : (rel.is_absolute() ? rel : base / rel);
+  fs::path image = a.image;
+  if (!image.empty() && !image.is_absolute()) image = (annotation.empty() ? base : annotation.parent_path()) / image;
+  if (image.empty()) throw FileError(annotation.string(), "names no photo");
+  image = image.lexically_normal();
+  return {image, annotation.empty() ? annotation_path_for(image) : annotation};
+}
+
+}  // namespace
 
 void App::open_training_photo(int subject_index, int entry) {
   auto& subjects = state.edit.training.subjects;
   if (subject_index < 0 || subject_index >= static_cast<int>(subjects.size())) return;
   const Subject& subject = subjects[static_cast<std::size_t>(subject_index)];
-  const fs::path base = state.training_doc.path.empty() ? fs::current_path() : state.training_doc.path.parent_path();
+  if (entry >= static_cast<int>(subject.expressive.size())) return;
   const Annotation& a = entry < 0 ? subject.neutral : subject.expressive[static_cast<std::size_t>(entry)].annotation;
-  const fs::path rel = entry < 0 ? subject.neutral_path : subject.expressive[static_cast<std::size_t>(entry)].annotation_path;
   try {
-    const fs::path annotation = rel.empty() ? fs::path() : (rel.is_absolute() ? rel : base / rel);
-    fs::path image = a.image;
-    if (!image.empty() && !image.is_absolute())
-      image = (annotation.empty() ? base : annotation.parent_path()) / image;
-    if (image.empty()) throw FileError(annotation.string(), "names no photo");
+    const TrainingPhotoPaths paths = training_photo_paths(state.training_doc, subject, entry);
+    // An expressive photo: Mix and Teach keep warping the subject's neutral (loaded
+    // first, so a missing neutral photo is reported before anything changes).
+    FaceDocument neutral;
+    if (entry >= 0) {
+      const TrainingPhotoPaths n = training_photo_paths(state.training_doc, subject, -1);
+      neutral.image_path = n.image;
+      neutral.annotation_path = n.annotation;
+      neutral.image = load_image(n.image);
+      neutral.image_revision = next_image_revision();
+      neutral.training_subject = subject_index;
+    }
     LoadedFace loaded;
-    loaded.doc.image_path = image.lexically_normal();
+    loaded.doc.image_path = paths.image;
     loaded.doc.image = load_image(loaded.doc.image_path);
-    loaded.doc.annotation_path = annotation.empty() ? annotation_path_for(loaded.doc.image_path) : annotation;
+    loaded.doc.annotation_path = paths.annotation;
     loaded.points = a.points;
     std::error_code ec;
     loaded.doc.saved_points = fs::exists(loaded.doc.annotation_path, ec) ? a.points : Shape{};
     loaded.doc.training_subject = subject_index;
     loaded.doc.training_entry = entry;
     open_face(std::move(loaded));
+    state.subject_neutral = std::move(neutral);
     state.view = View::annotate;
   } catch (const std::exception& e) {
     state.messages.error(e.what());

@@ -15,6 +15,7 @@
 #include "gui/app_options.h"
 #include "gui/queue_model.h"
 #include "gui/recent_files.h"
+#include "gui/side_panel.h"
 #include "gui/undo_stack.h"
 #include "mien/annotation.h"
 #include "mien/edit_journal.h"
@@ -71,6 +72,7 @@ struct ModelSlot {
   std::vector<std::string> notes;
   std::size_t samples = 0;
   int revision = 0;                       ///< bumped whenever `model` is replaced
+  bool unsaved = false;                   ///< trained in this session and not saved (quitting asks)
 };
 
 enum class MixLayout { side_by_side, synthesized, neutral };
@@ -101,6 +103,14 @@ struct Messages {
   void error(std::string s);
 };
 
+/// Point numbers, contour lines (View menu; Annotate and Mix) and the automatic zoom
+/// to a crowded region while placing (placement_guide.h).
+struct PointDisplay {
+  bool numbers = false;
+  bool contours = false;
+  bool auto_zoom = true;
+};
+
 struct AnnotateState {
   int selected = -1;       ///< selected point (arrow keys nudge it)
   int replace = -1;        ///< point to re-place with the next click, -1 = none
@@ -118,6 +128,10 @@ struct FrameStats {
   double cost_sum = 0.0, cost_max = 0.0;   ///< over warped frames of the report window
   double avg_cost_ms = 0.0, max_cost_ms = 0.0;
   int warp_count = 0;
+  double last_warp_time = -1.0;  ///< the clock at the last frame that redrew the warp (-1: never)
+  /// Set by work done inside a frame that is not drawing (an export): that frame is
+  /// left out of the averages, which would otherwise report the export's seconds.
+  bool exclude_frame = false;
 };
 
 /// What a face of the queue with no point yet starts from when it is opened.
@@ -130,6 +144,9 @@ struct AppState {
   Editable edit;
   UndoStack<Editable> undo;
   FaceDocument face;
+  /// While the open face is an expressive photo of a training subject: that subject's
+  /// neutral photo, which Mix and Teach warp (its points live in edit.training).
+  FaceDocument subject_neutral;
   TrainingDocument training_doc;
   ModelSlot model;
   MixSettings mix;
@@ -140,6 +157,8 @@ struct AppState {
   QueueStart queue_start = QueueStart::nothing;
   Shape previous_face_points;     ///< the last face left in the queue (for QueueStart::previous_face)
   FrameStats stats;
+  SidePanelLayout side;
+  PointDisplay point_display;
   Shape schematic;                ///< template face for the guided-placement drawing (normalized to [0,1]^2)
   bool quit_requested = false;    ///< set by file.quit; the close dialog may cancel it
   std::string autosave_offer;     ///< unsaved work found for the opened face (a journal), to offer
@@ -152,8 +171,15 @@ struct AppState {
   bool training_dirty() const {
     return training_doc.loaded && edit.training_revision != training_doc.saved_revision;
   }
-  bool dirty() const { return face_dirty() || training_dirty(); }
+  bool dirty() const { return face_dirty() || training_dirty() || model.unsaved; }
   bool face_complete() const { return schema && edit.points.size() == schema->size(); }
+  /// What Mix and Teach warp: the subject's neutral while an expressive training photo
+  /// is open (whatever was annotated last, the neutral is what an expression is made
+  /// from), else the open face. Its points: the neutral's in the training set, or the
+  /// open face's being edited.
+  const FaceDocument& mix_face() const;
+  const Shape& mix_points() const;
+  bool mix_complete() const { return schema && mix_points().size() == schema->size(); }
   /// The point the next click places (-1 when the face is complete and nothing is re-placed).
   int next_point() const;
 };

@@ -8,7 +8,9 @@
 #include "gui/app.h"
 #include "gui/presets.h"
 #include "gui/queue_panel.h"
+#include "gui/side_panel.h"
 #include "gui/state_folder_banner.h"
+#include "gui/status_bar.h"
 
 namespace mien::gui {
 namespace {
@@ -19,6 +21,15 @@ void menu_item(App& app, const std::string& name) {
   const std::string shortcut = c->shortcut_text();
   if (ImGui::MenuItem(c->label.c_str(), shortcut.empty() ? nullptr : shortcut.c_str(), false,
                       app.commands.is_enabled(name)))
+    app.commands.run(name);
+}
+
+/// A View toggle: the menu shows a check mark while it is on.
+void toggle_item(App& app, const std::string& name, bool on) {
+  const Command* c = app.commands.find(name);
+  if (!c) return;
+  const std::string shortcut = c->shortcut_text();
+  if (ImGui::MenuItem(c->label.c_str(), shortcut.empty() ? nullptr : shortcut.c_str(), on, app.commands.is_enabled(name)))
     app.commands.run(name);
 }
 
@@ -61,8 +72,6 @@ void draw_menu_bar(App& app) {
     item("train.open");
     item("train.open-default");
     item("train.save-as");
-    item("model.load");
-    item("model.save");
     ImGui::Separator();
     item("mix.export-frame");
     item("mix.export-animation");
@@ -77,6 +86,8 @@ void draw_menu_bar(App& app) {
     item("edit.remove-last-point");
     item("edit.replace-selected");
     item("edit.clear-points");
+    ImGui::Separator();
+    item("edit.auto-place");
     ImGui::EndMenu();
   }
   draw_queue_menu(app);
@@ -89,6 +100,21 @@ void draw_menu_bar(App& app) {
     item("view.fit");
     item("view.side-by-side");
     item("view.toggle-neutral");
+    ImGui::Separator();
+    toggle_item(app, "view.side-panel", !state.side.collapsed);
+    toggle_item(app, "view.point-numbers", state.point_display.numbers);
+    toggle_item(app, "view.contours", state.point_display.contours);
+    toggle_item(app, "view.auto-zoom", state.point_display.auto_zoom);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Model")) {
+    item("model.use-bundled");
+    item("model.use-bundled-rbn1");
+    item("model.use-bundled-rbn2");
+    ImGui::Separator();
+    item("model.load");
+    item("model.save");
+    item("train.run");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Presets")) {
@@ -115,6 +141,14 @@ void draw_menu_bar(App& app) {
 
 /// The four views as tabs, each labelled with its command's shortcut.
 void draw_toolbar(App& app) {
+  // The side panel's collapse arrow (View > Side panel, Ctrl+B).
+  if (ImGui::ArrowButton("##side-panel", app.state.side.collapsed ? ImGuiDir_Right : ImGuiDir_Left))
+    app.commands.run("view.side-panel");
+  app.layout.item("toolbar.side-panel");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", app.commands.label_with_shortcut(app.state.side.collapsed ? "Show the side panel" : "Hide the side panel",
+                                                             "view.side-panel").c_str());
+  ImGui::SameLine();
   for (View v : {View::annotate, View::train, View::mix, View::teach}) {
     const std::string name = std::string("view.") + view_name(v);
     const Command* c = app.commands.find(name);
@@ -128,20 +162,6 @@ void draw_toolbar(App& app) {
   }
   ImGui::TextDisabled("|  %s", app.title().c_str());
   draw_state_folder_banner(app.state, app.layout);
-}
-
-void draw_status_bar(App& app) {
-  ImGui::Separator();
-  if (draw_job_bar(app)) return;  // a running job's progress and Cancel take the bar
-  const FrameStats& st = app.state.stats;
-  ImGui::Text("%s", app.state.messages.status.c_str());
-  char right[160];
-  std::snprintf(right, sizeof right,
-                "points %zu/%zu  |  frame %.1f ms (while warping: avg %.1f, max %.1f)  model+warp %.1f ms",
-                app.state.edit.points.size(), app.state.schema->size(), st.cost_ms, st.avg_cost_ms, st.max_cost_ms,
-                app.live.warp_ms());
-  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - ImGui::CalcTextSize(right).x - 16.0f, 300.0f));
-  ImGui::TextDisabled("%s", right);
 }
 
 // ImGui 1.86 indexes keys by the backend's (GLFW's) key codes.
@@ -191,12 +211,20 @@ void draw_modals(App& app) {
     ImGui::TextUnformatted("There are unsaved changes:");
     if (state.face_dirty()) ImGui::BulletText("annotation of %s", state.face.image_path.filename().string().c_str());
     if (state.training_dirty()) ImGui::BulletText("the training set");
-    if (ImGui::Button("Save and quit")) {
+    if (state.model.unsaved)
+      ImGui::BulletText("the trained model (%s), not saved to a file", state.model.model->kind().c_str());
+    app.layout.text("unsaved", std::string(state.face_dirty() ? "annotation " : "") +
+                                   (state.training_dirty() ? "training-set " : "") + (state.model.unsaved ? "model" : ""));
+    const bool save = ImGui::Button("Save and quit");
+    app.layout.item("modal.save-quit");
+    if (save) {
       ImGui::CloseCurrentPopup();
       if (app.save_all()) app.commands.run("file.quit-discard");
     }
     ImGui::SameLine();
-    if (ImGui::Button("Quit without saving")) {
+    const bool discard = ImGui::Button("Quit without saving");
+    app.layout.item("modal.quit-discard");
+    if (discard) {
       app.commands.run("file.quit-discard");
       ImGui::CloseCurrentPopup();
     }
@@ -212,6 +240,10 @@ void report_layout(App& app) {
   app.layout.text("view", view_name(state.view));
   app.layout.text("title", app.title());
   app.layout.text("status", state.messages.status);
+  app.layout.text("model", state.model.model ? state.model.label : "");
+  app.layout.text("undo", state.undo.can_undo() ? state.undo.undo_label() : "");
+  app.layout.value("view.numbers", state.point_display.numbers ? 1 : 0);
+  app.layout.value("view.contours", state.point_display.contours ? 1 : 0);
   app.layout.value("placed", static_cast<double>(state.edit.points.size()));
   app.layout.value("frame", app.frame_index());
   for (std::size_t i = 0; i < kEmotionCount; ++i)
@@ -238,17 +270,24 @@ void draw_frame(App& app, double now) {
   draw_toolbar(app);
 
   const float status_h = ImGui::GetFrameHeightWithSpacing();
-  const float side_w = 350.0f;
+  // The side panel takes at most a share of the window (side_panel.h): the photo stays
+  // visible in a small window. Collapsed, only the splitter is left to bring it back.
+  const float side_w = app.state.side.effective_width(io.DisplaySize.x);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  ImGui::BeginChild("side", ImVec2(side_w, avail.y - status_h), true);
-  switch (app.state.view) {
-    case View::annotate: app.annotate_panel.draw_side(app); break;
-    case View::train: app.train_panel.draw_side(app); break;
-    case View::mix: app.mix_panel.draw_side(app); break;
-    case View::teach: app.teach_panel.draw_side(app); break;
+  if (side_w > 0.0f) {
+    ImGui::BeginChild("side", ImVec2(side_w, avail.y - status_h), true);
+    switch (app.state.view) {
+      case View::annotate: app.annotate_panel.draw_side(app); break;
+      case View::train: app.train_panel.draw_side(app); break;
+      case View::mix: app.mix_panel.draw_side(app); break;
+      case View::teach: app.teach_panel.draw_side(app); break;
+    }
+    ImGui::EndChild();
+    app.layout.item("side");
+    ImGui::SameLine(0.0f, 0.0f);
   }
-  ImGui::EndChild();
-  ImGui::SameLine();
+  draw_side_splitter(app, avail.y - status_h);
+  ImGui::SameLine(0.0f, 0.0f);
   ImGui::BeginChild("main", ImVec2(0, avail.y - status_h), false,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const ImVec2 main_size = ImGui::GetContentRegionAvail();

@@ -126,6 +126,7 @@ int run_app(const std::vector<std::string>& args) {
                            ImGui::IsAnyMouseDown() || io.InputQueueCharacters.Size > 0;
         idle_frames = input ? 0 : idle_frames + 1;
         draw_frame(app, glfwGetTime());
+        if (app.had_keys()) idle_frames = 0;  // a key's effect (a popup) is drawn at once
         ImGui::Render();
         int fb_w = 0, fb_h = 0;
         glfwGetFramebufferSize(window, &fb_w, &fb_h);

@@ -18,13 +18,25 @@ void ImageView::layout(ImVec2 min, ImVec2 size, int image_w, int image_h) {
   if (fit_pending || new_image || resized) fit();
 }
 
+float ImageView::fit_scale() const {
+  if (image_width <= 0 || image_height <= 0 || viewport_size.x <= 1 || viewport_size.y <= 1) return scale;
+  const float margin = 8.0f;
+  return std::max(0.01f, std::min((viewport_size.x - 2 * margin) / static_cast<float>(image_width),
+                                  (viewport_size.y - 2 * margin) / static_cast<float>(image_height)));
+}
+
+void ImageView::zoom_to(Vec2 min, Vec2 max, float max_scale) {
+  const float w = std::max(1.0f, static_cast<float>(max.x - min.x)), h = std::max(1.0f, static_cast<float>(max.y - min.y));
+  if (viewport_size.x <= 1 || viewport_size.y <= 1) return;
+  scale = std::clamp(std::min(viewport_size.x / w, viewport_size.y / h), fit_scale(), std::max(max_scale, fit_scale()));
+  const float cx = static_cast<float>(min.x + max.x) * 0.5f, cy = static_cast<float>(min.y + max.y) * 0.5f;
+  offset = ImVec2(viewport_size.x * 0.5f - cx * scale, viewport_size.y * 0.5f - cy * scale);
+}
+
 void ImageView::fit() {
   fit_pending = false;
   if (image_width <= 0 || image_height <= 0 || viewport_size.x <= 1 || viewport_size.y <= 1) return;
-  const float margin = 8.0f;
-  scale = std::min((viewport_size.x - 2 * margin) / static_cast<float>(image_width),
-                   (viewport_size.y - 2 * margin) / static_cast<float>(image_height));
-  scale = std::max(scale, 0.01f);
+  scale = fit_scale();
   offset = ImVec2((viewport_size.x - scale * static_cast<float>(image_width)) * 0.5f,
                   (viewport_size.y - scale * static_cast<float>(image_height)) * 0.5f);
 }

@@ -23,6 +23,11 @@ struct ImageView {
   /// Places the viewport for this frame; fits when fit_pending or the size changed.
   void layout(ImVec2 min, ImVec2 size, int image_w, int image_h);
   void fit();
+  /// The scale fit() would choose (the viewport and image of the last layout).
+  float fit_scale() const;
+  /// Shows the image rectangle [min, max] (pixels) as large as the viewport allows,
+  /// centred, never zooming out past fit nor in past `max_scale`.
+  void zoom_to(Vec2 min, Vec2 max, float max_scale = 8.0f);
   /// Zooms by `factor` keeping the image point under `screen` fixed.
   void zoom_at(ImVec2 screen, float factor);
 

@@ -9,6 +9,7 @@
 #include "mien/emotion.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
+#include "gui/point_labels.h"
 #include "gui/presets.h"
 
 namespace mien::gui {
@@ -27,6 +28,14 @@ void MixPanel::draw_side(App& app) {
   ImGui::Text("Model: %s", s.model.model ? s.model.label.c_str() : "(none)");
   if (s.model.model) ImGui::TextDisabled("kind %s", s.model.model->kind().c_str());
   if (ImGui::Button("Load model...")) app.commands.run("model.load");
+  ImGui::SameLine();
+  if (ImGui::Button("Use bundled")) app.commands.run("model.use-bundled");
+  if (s.mix_face().has_image()) {
+    ImGui::TextDisabled("face: %s", s.mix_face().image_path.filename().string().c_str());
+    if (&s.mix_face() == &s.subject_neutral)  // an expressive photo is open in Annotate
+      ImGui::TextWrapped("(the subject's neutral photo: %s is expressive, so it is not warped)",
+                         s.face.image_path.filename().string().c_str());
+  }
   ImGui::Spacing();
   draw_emotion_sliders(app, "mix.slider.");
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
@@ -100,15 +109,27 @@ void MixPanel::draw_side(App& app) {
 
 void MixPanel::draw_main(App& app, ImVec2 size) {
   AppState& s = app.state;
-  if (!s.face.has_image()) {
+  const FaceDocument& face = s.mix_face();
+  const Shape& points = s.mix_points();
+  if (!face.has_image()) {
     ImGui::TextWrapped("Open a photo with File > Open or drop one here.");
     return;
   }
   const EmotionVector emotion = shown_emotion(app);
   app.live.set_warp_mode(s.mix.warp);
   app.live.set_expression_texture(s.mix.expression_texture);
-  const bool ok = app.live.update(app.warp_renderer(), s.face, s.edit.points, s.model, emotion, s.options.stats);
-  const int w = s.face.image.width, h = s.face.image.height;
+  const bool ok = app.live.update(app.warp_renderer(), face, points, s.model, emotion, s.options.stats);
+  const int w = face.image.width, h = face.image.height;
+  app.layout.text("mix.face", face.image_path.filename().string());
+  if (ok) {  // the synthesized FCPs, "x,y x,y ...", for the GUI tests to compare with the CLI's
+    std::string text;
+    char xy[64];
+    for (const Vec2& p : app.live.synthesized()) {
+      std::snprintf(xy, sizeof xy, "%s%.6f,%.6f", text.empty() ? "" : " ", p.x, p.y);
+      text += xy;
+    }
+    app.layout.text("mix.synthesized", text);
+  }
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   const bool both = s.mix.layout == MixLayout::side_by_side;
   const bool show_neutral = both || s.mix.layout == MixLayout::neutral;
@@ -122,6 +143,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
   options.show_arrows = s.mix.show_arrows;
   options.show_highlighted = s.mix.show_foldovers;
 
+  const PointLabelOptions labels{s.point_display.numbers, s.point_display.contours};
   bool neutral_hovered = false, synth_hovered = false;
   if (show_neutral) {
     ImGui::BeginGroup();
@@ -130,11 +152,11 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     neutral.view.navigate(neutral_hovered);
     app.layout.view("neutral", neutral.view);
     try {
-      app.live.ensure_source(app.warp_renderer(), s.face);
+      app.live.ensure_source(app.warp_renderer(), face);
       neutral.compose([&](const gl::ViewTransform& t) {
         app.warp_renderer().draw_source(app.live.texture_view(t), neutral.view.scale < 1.0f);
         gl::OverlayScene scene;
-        scene.points = s.edit.points;
+        scene.points = points;
         gl::OverlayOptions o = options;
         o.show_edges = s.mix.show_mesh && ok;
         if (o.show_edges) {
@@ -144,6 +166,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
         o.show_arrows = false;
         app.overlay_renderer().draw(scene, o, t);
       });
+      draw_point_labels(ImGui::GetWindowDrawList(), neutral.view, *s.schema, points, labels);
     } catch (const std::exception& e) {
       s.messages.error(e.what());
     }
@@ -159,7 +182,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       synthesized.compose([&](const gl::ViewTransform& t) {
         if (!ok) {
-          if (app.live.has_source(s.face))
+          if (app.live.has_source(face))
             app.warp_renderer().draw_source(app.live.texture_view(t), synthesized.view.scale < 1.0f);
           return;
         }
@@ -169,10 +192,11 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
         scene.mesh_vertices = app.live.moved();
         scene.triangles = app.live.mesh().triangles;
         scene.highlighted_triangles = app.live.foldovers();
-        scene.arrow_from = s.edit.points;
+        scene.arrow_from = points;
         scene.arrow_to = app.live.synthesized();
         app.overlay_renderer().draw(scene, options, t);
       });
+      if (ok) draw_point_labels(ImGui::GetWindowDrawList(), synthesized.view, *s.schema, app.live.synthesized(), labels);
     } catch (const std::exception& e) {
       s.messages.error(e.what());
     }

@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "gui/image_panel.h"
+#include "mien/model.h"
 #include "mien/types.h"
 
 namespace mien::gui {
@@ -26,15 +27,24 @@ struct AnnotatePanel {
   bool pressed = false;
   bool dragging = false;
   Vec2 drag_grab{0, 0};       ///< point minus cursor (image pixels) at grab time
+  // The automatic zoom to a crowded region (View > Zoom to crowded points): decided
+  // when the next point changes, so the user's own zoom and pan in between stay.
+  int zoom_for_next = -2;     ///< the next point the zoom was last decided for
+  int zoom_for_photo = -1;    ///< ... on this photo (image_revision)
+  bool auto_zoomed = false;   ///< the view is zoomed by it (fit again on leaving the region)
   void draw_side(App& app);
   void draw_main(App& app, ImVec2 size);
+  void auto_zoom(App& app);
 };
 
 /// Training set: subjects, photos, labels; training and model files.
 struct TrainPanel {
-  int kind_index = 1;
-  bool automatic_sigma = false;
+  // The documented defaults (docs/app.md): the additive model, sigma by leave-one-out,
+  // and photos that share a label averaged (as `mien train --average-duplicates`).
+  std::string kind = model_kind::additive;
+  bool automatic_sigma = true;
   float sigma = 1.0f;
+  bool average_duplicates = true;
   std::string last_error;
   /// Trains on the open set; `kind` overrides the chosen kind when non-empty.
   /// Problems are shown as messages.

@@ -16,9 +16,9 @@ namespace {
 TeachInputs inputs(const App& app) {
   const AppState& s = app.state;
   TeachInputs in;
-  in.photo = &s.face.image;
-  in.photo_revision = s.face.image_revision;
-  in.neutral = &s.edit.points;
+  in.photo = &s.mix_face().image;  // the subject's neutral, as Mix (app_state.h mix_face)
+  in.photo_revision = s.mix_face().image_revision;
+  in.neutral = &s.mix_points();
   in.model = s.model.model.get();
   in.model_label = s.model.label;
   in.emotion = MixPanel::shown_emotion(app);
@@ -56,7 +56,7 @@ void TeachPanel::register_commands(App& app) {
     if (!arg.empty()) return export_png(app, arg);
     app.dialog.open("Export step", FileDialog::Mode::save, {".png"}, app.dialog_dir(),
                     [this, &app](const std::filesystem::path& p) { export_png(app, p.string()); }, stem + ".png");
-  }, [&app] { return app.state.face_complete(); }});
+  }, [&app] { return app.state.mix_complete(); }});
 }
 
 bool TeachPanel::busy(double now) const { return view->animating(now); }

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "gui/app.h"
+#include "mien/duplicate_samples.h"
 #include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/rbf.h"
@@ -56,12 +57,11 @@ void section(const char* title) {
 void TrainPanel::train(App& app, const std::string& kind_arg) {
   AppState& s = app.state;
   last_error.clear();
-  const std::vector<std::string> kinds = model_kinds();
   try {
     TrainOptions options;
-    options.kind = kind_arg.empty() ? kinds.at(static_cast<std::size_t>(std::clamp(kind_index, 0, static_cast<int>(kinds.size()) - 1)))
-                                    : kind_arg;
+    options.kind = kind_arg.empty() ? kind : kind_arg;
     options.auto_sigma = automatic_sigma;
+    options.average_duplicates = average_duplicates;
     if (!automatic_sigma) options.sigma = static_cast<double>(sigma);
     if (!kind_arg.empty()) {  // scripted: that kind with the paper's sigma (the UI's kind is left alone)
       options.sigma = paper_sigma(kind_arg);
@@ -71,14 +71,13 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
     // A background job (background_job.h): automatic sigma on a large set takes seconds.
     // The core reports no progress yet: the bar shows the job going on, not how far.
     const std::string file = s.training_doc.path.string();
-    const bool started = app.job.start("Train " + options.kind, [this, &app, samples, options, file, kinds](JobControl& c) -> JobApply {
+    const bool started = app.job.start("Train " + options.kind, [this, &app, samples, options, file](JobControl& c) -> JobApply {
       c.progress(-1, "training on " + std::to_string(samples.size()) + " samples");
       auto result = std::make_shared<TrainResult>(train_model(samples, options, file));
-      return [this, &app, result, options, kinds] {
+      return [this, &app, result, options] {
         app.new_model(std::move(*result));
         sigma = static_cast<float>(app.state.model.report->sigma);
-        const auto it = std::find(kinds.begin(), kinds.end(), options.kind);
-        if (it != kinds.end()) kind_index = static_cast<int>(it - kinds.begin());
+        kind = options.kind;
         app.state.messages.info("trained " + options.kind + " on " + std::to_string(app.state.model.samples) + " samples");
       };
     });
@@ -122,34 +121,48 @@ void TrainPanel::draw_side(App& app) {
   } catch (const std::exception& e) {
     sample_problem = e.what();
   }
-  const std::vector<std::string> kinds = model_kinds();
-  kind_index = std::clamp(kind_index, 0, static_cast<int>(kinds.size()) - 1);
-  if (ImGui::BeginCombo("kind", kinds[static_cast<std::size_t>(kind_index)].c_str())) {
-    for (std::size_t i = 0; i < kinds.size(); ++i) {
-      if (ImGui::Selectable(kinds[i].c_str(), static_cast<int>(i) == kind_index)) {
-        kind_index = static_cast<int>(i);
-        if (auto paper = paper_sigma(kinds[i])) sigma = static_cast<float>(*paper);
+  if (ImGui::BeginCombo("kind", kind.c_str())) {
+    for (const std::string& k : model_kinds()) {
+      if (ImGui::Selectable(k.c_str(), k == kind)) {
+        kind = k;
+        if (auto paper = paper_sigma(k)) sigma = static_cast<float>(*paper);
       }
     }
     ImGui::EndCombo();
   }
+  app.layout.text("train.kind", kind);
   ImGui::Checkbox("automatic sigma (leave-one-out)", &automatic_sigma);
+  app.layout.value("train.auto_sigma", automatic_sigma ? 1 : 0);
   ImGui::BeginDisabled(automatic_sigma);
   ImGui::SliderFloat("sigma", &sigma, 0.05f, 3.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
   ImGui::EndDisabled();
   if (auto range = sample_distance_range(samples))
     ImGui::TextWrapped("Paper: pick sigma between the min and max distance between inputs: %.3f .. %.3f", range->first,
                        range->second);
-  if (auto paper = paper_sigma(kinds[static_cast<std::size_t>(kind_index)]))
-    ImGui::TextDisabled("paper's value for %s: %.2f", kinds[static_cast<std::size_t>(kind_index)].c_str(), *paper);
+  if (auto paper = paper_sigma(kind)) ImGui::TextDisabled("paper's value for %s: %.2f", kind.c_str(), *paper);
+  // Photos with one label (three subjects' smiles, all happy=1): averaged into one
+  // sample, or refused when unticked (an interpolating model has one output per input).
+  ImGui::Checkbox("average photos with the same label", &average_duplicates);
+  const std::vector<DuplicateGroup> duplicates = find_duplicate_samples(samples);
+  std::string averaged;
+  for (const DuplicateGroup& g : duplicates) {
+    const std::string line = describe_averaging(g);
+    averaged += (averaged.empty() ? "" : "\n") + line;
+    if (average_duplicates) ImGui::TextWrapped("%s", line.c_str());
+    else ImGui::TextColored(kBad, "%s", ("refused: " + line.substr(0, line.find(" averaged")) + " (one input, several outputs)").c_str());
+  }
+  app.layout.text("train.averaged", average_duplicates ? averaged : std::string());
   ImGui::Text("%zu usable samples", samples.size());
+  app.layout.value("train.usable", static_cast<double>(samples.size()));
   if (!sample_problem.empty()) ImGui::TextColored(kBad, "%s", sample_problem.c_str());
   if (ImGui::Button("Train", ImVec2(120, 0))) train(app, "");
   app.layout.item("train.run");
   ImGui::SameLine();
   if (ImGui::Button("Save model...")) app.commands.run("model.save");
+  app.layout.item("train.save-model");
   ImGui::SameLine();
   if (ImGui::Button("Load model...")) app.commands.run("model.load");
+  if (ImGui::Button("Use bundled model")) app.commands.run("model.use-bundled");
   if (!last_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kBad);
     ImGui::TextWrapped("%s", last_error.c_str());
@@ -166,7 +179,12 @@ void TrainPanel::draw_side(App& app) {
     ImGui::Text("training time  %.3f ms", r.seconds * 1000.0);
     ImGui::Text("condition      %.3g", r.condition_number);
     ImGui::Text("training error %.3g (max)", r.max_training_error);
-    for (const std::string& note : s.model.notes) ImGui::TextWrapped("- %s", note.c_str());
+    std::string notes;
+    for (const std::string& note : s.model.notes) {
+      ImGui::TextWrapped("- %s", note.c_str());
+      notes += (notes.empty() ? "" : "\n") + note;
+    }
+    app.layout.text("train.notes", notes);
   }
 }
 
@@ -193,6 +211,7 @@ void TrainPanel::draw_main(App& app, ImVec2 size) {
       completeness(subject.neutral, needed);
       ImGui::SameLine();
       if (ImGui::SmallButton("Annotate")) app.open_training_photo(static_cast<int>(si), -1);
+      app.layout.item("train.annotate." + std::to_string(si) + ".neutral");
       ImGui::SameLine();
       if (ImGui::SmallButton("Remove subject")) remove_subject = static_cast<int>(si);
       int remove_entry = -1;
@@ -236,6 +255,7 @@ void TrainPanel::draw_main(App& app, ImVec2 size) {
           }
           ImGui::TableNextColumn();
           if (ImGui::SmallButton("Annotate")) app.open_training_photo(static_cast<int>(si), static_cast<int>(ei));
+          app.layout.item("train.annotate." + std::to_string(si) + "." + std::to_string(ei));
           ImGui::SameLine();
           if (ImGui::SmallButton("Remove")) remove_entry = static_cast<int>(ei);
           ImGui::PopID();

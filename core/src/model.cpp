@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mien/duplicate_samples.h"
 #include "mien/error.h"
 #include "mien/face_frame.h"
 #include "mien/model_additive.h"
@@ -46,9 +47,23 @@ std::string kind_list() {
 
 }  // namespace
 
-TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainOptions& options,
+TrainResult train_model(const std::vector<TrainingSample>& given, const TrainOptions& options,
                         const std::string& provenance) {
-  if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2) return RbfModel::train(samples, options, provenance);
+  // Samples sharing an emotion vector become one (their mean) before any kind sees
+  // them, so every kind combines them alike (duplicate_samples.h).
+  std::vector<std::string> averaged;
+  std::vector<TrainingSample> combined;
+  if (options.average_duplicates) {
+    for (const DuplicateGroup& g : find_duplicate_samples(given)) averaged.push_back(describe_averaging(g));
+    if (!averaged.empty()) combined = average_duplicate_samples(given);
+  }
+  const std::vector<TrainingSample>& samples = averaged.empty() ? given : combined;
+  auto with_notes = [&averaged](TrainResult r) {
+    r.notes.insert(r.notes.begin(), averaged.begin(), averaged.end());
+    return r;
+  };
+  if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2)
+    return with_notes(RbfModel::train(samples, options, provenance));
   if (options.kind == model_kind::additive) {
     // The additive model has its own sigma rule (model_additive.h); LOO is RBF-only.
     RbfSolveOptions run;
@@ -56,7 +71,7 @@ TrainResult train_model(const std::vector<TrainingSample>& samples, const TrainO
     run.progress = options.progress;
     TrainResult r = AdditiveModel::train(samples, options.auto_sigma ? std::nullopt : options.sigma, provenance, run);
     if (options.auto_sigma) r.notes.push_back("automatic sigma applies to rbn1/rbn2 only; additive used its default");
-    return r;
+    return with_notes(std::move(r));
   }
   throw DataError("unknown model kind \"" + options.kind + "\" (valid: " + kind_list() + ")");
 }

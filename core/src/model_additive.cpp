@@ -184,7 +184,7 @@ TrainResult AdditiveModel::train(const std::vector<TrainingSample>& samples, std
     }
     if (auto [it, fresh] = seen.emplace(s.emotion, s.source); !fresh)
       throw DataError("additive model: " + s.source + " and " + it->second + " share the input " +
-                      format_emotion(s.emotion));
+                      format_emotion(s.emotion) + " (average them: --average-duplicates)");
     const int active = active_count(s.emotion);
     if (active == 0) {
       double m = 0.0;

@@ -22,4 +22,10 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(queue_folder gui_queue_folder.py 300)
   # Opening an 8000x8000 photo: the window keeps drawing (no frame over 100 ms) and shows progress.
   mien_gui_test(large_photo gui_large_photo.py 300)
+  # Issue 13: three London smiles labelled happy=1 trained (averaged) and mixed; Mix on
+  # the subject's neutral after annotating a smile; crowded-region zoom, labels, point
+  # numbers and contours, the status bar and the side panel at 1280x800 and 640x400.
+  mien_gui_test(train_smiles gui_train_smiles.py 240)
+  mien_gui_test(mix_neutral gui_mix_neutral.py 240)
+  mien_gui_test(view_edges gui_view_edges.py 300)
 endif()

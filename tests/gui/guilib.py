@@ -133,6 +133,30 @@ def app_env(work, assets, **extra):
     return env
 
 
+def london_points(subject, expression, source="dlib"):
+    """The 30 FCPs of a London Set photo from data/london/fcp30.csv."""
+    import csv
+    with open(os.path.join(ROOT, "data", "london", "fcp30.csv")) as f:
+        for row in csv.DictReader(f):
+            if row["subject"] == subject and row["expression"] == expression and row["source"] == source:
+                return [[float(row["x%d" % i]), float(row["y%d" % i])] for i in range(30)]
+    fail("data/london/fcp30.csv has no %s %s row for subject %s" % (source, expression, subject))
+
+
+def london_face(work, subject, expression, annotate=True):
+    """Copies data/london/images/<subject>_<expression>.jpg into `work`, with its FCP30
+    annotation beside it (<name>.fcp.json, from fcp30.csv's dlib rows) unless not
+    `annotate`. Returns the copied photo's path."""
+    name = "%s_%s" % (subject, expression)
+    photo = os.path.join(work, name + ".jpg")
+    shutil.copy(os.path.join(ROOT, "data", "london", "images", name + ".jpg"), photo)
+    if annotate:
+        with open(os.path.join(work, name + ".fcp.json"), "w") as f:
+            json.dump({"format": "mien-annotation", "version": 1, "schema": "fcp30", "image": name + ".jpg",
+                       "placed": 30, "points": london_points(subject, expression)}, f)
+    return photo
+
+
 class GuiApp:
     """One run of the app under the test's Xvfb, with its layout report.
 
@@ -229,15 +253,34 @@ class GuiApp:
                                                                           str(self.origin[1] + round(y))]
         run(*args)
 
-    def click(self, x, y, button=1, settle=0.03):
+    def click(self, x, y, button=1, settle=0.03, hold=0.08):
+        """Press and release with `hold` seconds between: Dear ImGui 1.86 reads the
+        button's state once per frame, so a press and release within one slow frame
+        (a large photo, a loaded machine) would be no click at all."""
         self.move(x, y)
         time.sleep(settle)
-        run("xdotool", "click", str(button))
+        run("xdotool", "mousedown", str(button))
+        time.sleep(hold)
+        run("xdotool", "mouseup", str(button))
+
+    def item_rect(self, name, timeout=20.0):
+        """The named widget's rectangle once it has stopped moving: a popup appears
+        where ImGui first puts it and is centred (and resized) over the next frames."""
+        deadline = time.time() + timeout
+        last = None
+        while time.time() < deadline:
+            rect = self.wait("the widget " + name, lambda l: name in l["items"], timeout)["items"][name]
+            if rect == last:
+                return rect
+            last = rect
+            time.sleep(0.15)
+        fail("the widget %s kept moving" % name)
 
     def click_item(self, name, layout=None, button=1):
-        """Clicks the centre of the named widget of the layout report."""
-        layout = layout or self.wait("the widget " + name, lambda l: name in l["items"])
-        self.click(*centre(layout["items"][name]), button=button, settle=0.05)
+        """Clicks the centre of the named widget of the layout report (`layout`: aim
+        with that report instead of waiting for the widget to settle)."""
+        rect = layout["items"][name] if layout is not None else self.item_rect(name)
+        self.click(*centre(rect), button=button, settle=0.05)
 
     def drag(self, x0, y0, x1, y1, steps=20, pause=0.02):
         self.move(x0, y0)
@@ -265,14 +308,15 @@ class GuiApp:
 def place_points(app, view_name, points):
     """Clicks each of `points` (image pixels) in the named image view, one at a time,
     waiting for each to be placed. Returns the image points under the clicked screen
-    pixels (a click lands on a whole pixel)."""
-    layout = app.layout()
-    view = layout["views"][view_name]
-    ox, oy = view["image_origin"]
-    scale = view["scale"]
-    start = int(layout["values"]["placed"])
+    pixels (a click lands on a whole pixel), each in the view it was clicked in."""
+    start = int(app.layout()["values"]["placed"])
     clicked = []
     for i, (x, y) in enumerate(points):
+        # The view of the frame that placed the last point: the app may zoom on its
+        # own between points (to a crowded region), so each click is aimed afresh.
+        view = app.layout()["views"][view_name]
+        ox, oy = view["image_origin"]
+        scale = view["scale"]
         sx, sy = round(ox + x * scale), round(oy + y * scale)
         clicked.append(((sx - ox) / scale, (sy - oy) / scale))
         app.click(sx, sy)

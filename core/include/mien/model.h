@@ -74,7 +74,8 @@ struct TrainOptions {
   int sigma_grid = 25;                ///< number of sigmas the automatic choice scores
   /// Samples with the same emotion vector: false = DataError naming both (an
   /// interpolating network cannot give two outputs for one input); true = average
-  /// their displacements first (the paper's mean displacement), noted in the result.
+  /// their displacements first (the paper's mean displacement), for every kind alike,
+  /// one note per group in the result (duplicate_samples.h).
   bool average_duplicates = false;
   /// Threads for the kernel matrix, the factorization and the training error: 0 = every
   /// hardware thread, 1 = the calling thread only. The result does not depend on it
