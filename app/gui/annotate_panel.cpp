@@ -23,6 +23,7 @@ constexpr float kDragThreshold = 3.0f;  // screen points: below this a press+rel
 // at fit zoom lies in a crowded region (the mouth: lip points 2-8 px apart on a 675 px
 // photo); the view then zooms to that group.
 constexpr double kCrowdedSpacing = 14.0;
+constexpr float kAutoZoomMaxScale = 4.0f;  // screen points per image pixel: more shows only blur
 constexpr double kLabelGap = 12.0;      // screen points between the cursor and a name
 
 float distance(ImVec2 a, ImVec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -167,6 +168,7 @@ void AnnotatePanel::auto_zoom(App& app) {
     zoom_for_photo = s.face.image_revision;
     zoom_for_next = -2;
     auto_zoomed = false;
+    zoomed_group.clear();
   }
   const int next = s.next_point();
   if (next == zoom_for_next) return;
@@ -174,12 +176,16 @@ void AnnotatePanel::auto_zoom(App& app) {
   if (!s.point_display.auto_zoom) return;
   const Shape predicted = predict_points(s.schematic, s.edit.points);
   const auto region = crowded_region(*s.schema, s.edit.points, predicted, next, image.view.fit_scale(), kCrowdedSpacing);
+  const std::string group = next >= 0 ? s.schema->point(static_cast<std::size_t>(next)).group : std::string();
   if (region) {
-    if (!auto_zoomed) image.view.zoom_to(region->min, region->max);  // once per region: the user may zoom out
+    // Once per region (a group of the schema): a zoom or pan of the user's own in between stays.
+    if (!auto_zoomed || group != zoomed_group) image.view.zoom_to(region->min, region->max, kAutoZoomMaxScale);
     auto_zoomed = true;
+    zoomed_group = group;
   } else if (auto_zoomed) {
     image.view.fit();
     auto_zoomed = false;
+    zoomed_group.clear();
   }
 }
 

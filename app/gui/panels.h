@@ -32,6 +32,7 @@ struct AnnotatePanel {
   int zoom_for_next = -2;     ///< the next point the zoom was last decided for
   int zoom_for_photo = -1;    ///< ... on this photo (image_revision)
   bool auto_zoomed = false;   ///< the view is zoomed by it (fit again on leaving the region)
+  std::string zoomed_group;   ///< the schema group it zoomed to ("mouth")
   void draw_side(App& app);
   void draw_main(App& app, ImVec2 size);
   void auto_zoom(App& app);
