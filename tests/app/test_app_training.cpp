@@ -80,6 +80,7 @@ TEST_CASE("App: three London smiles labelled happy=1 train on the panel's defaul
   for (int e = 0; e < 6; ++e) CHECK(app.state.edit.training.subjects[2].expressive[0].emotion[e] == (e == 0 ? 1.0 : 0.0));
 
   REQUIRE(app.commands.run("train.run"));
+  REQUIRE(app.job.wait());  // training is a background job (background_job.h)
   REQUIRE(app.state.messages.pending_error.empty());
   REQUIRE(app.state.model.model != nullptr);
   CHECK(app.state.model.model->kind() == "additive");
@@ -97,7 +98,10 @@ TEST_CASE("App: three London smiles labelled happy=1 train on the panel's defaul
   app.train_panel.average_duplicates = false;
   app.train_panel.kind = "rbn1";
   app.commands.run("train.run");
-  CHECK(app.train_panel.last_error.find("same emotion vector") != std::string::npos);
+  const auto refused = app.job.wait();
+  REQUIRE(refused);
+  CHECK(refused->kind == JobOutcome::Kind::failed);
+  CHECK(refused->error.find("same emotion vector") != std::string::npos);
   app.state.messages.pending_error.clear();
 }
 
@@ -110,6 +114,7 @@ TEST_CASE("App: quitting with an unsaved trained model asks; the bundled model i
   smiles_set(app, *data, dir, {"006", "008"});
   REQUIRE(app.commands.run("train.save-as", (dir / "training.json").string()));
   REQUIRE(app.commands.run("train.run"));
+  REQUIRE(app.job.wait());
   CHECK(app.state.model.unsaved);
   CHECK(app.title().find("(model *)") != std::string::npos);
   app.commands.run("file.quit");
@@ -122,6 +127,7 @@ TEST_CASE("App: quitting with an unsaved trained model asks; the bundled model i
   CHECK(fs::exists(dir / "trained.json"));
   CHECK_FALSE(app.state.model.unsaved);
   REQUIRE(app.commands.run("train.run"));
+  REQUIRE(app.job.wait());
   CHECK(app.state.model.unsaved);
   REQUIRE(app.commands.run("model.use-bundled"));
   CHECK(app.state.model.label == fs::path(kDefaultModel).filename().string() + " (bundled)");
@@ -203,6 +209,7 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   REQUIRE(app.state.edit.points.empty());
   app.on_key(GLFW_KEY_D, kModControl);
   app.dispatch_keys(false, false);
+  REQUIRE(app.job.wait());  // auto-place is a background job
   REQUIRE(app.state.edit.points.size() == 30);
   const Shape first = app.state.edit.points;
   const Shape bundled = read_annotation(asset_path(kDefaultFacePoints)).points;
@@ -210,6 +217,7 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   app.state.edit.points[5] += Vec2(20, 0);
   app.on_key(GLFW_KEY_D, kModControl);
   app.dispatch_keys(false, false);
+  REQUIRE(app.job.wait());
   CHECK(app.state.edit.points == first);
   CHECK(app.state.undo.undo_label() == "auto-place points");
 }
