@@ -9,6 +9,7 @@ compared with the clicked ones after a save). Then the same in a read-only photo
 folder, where the autosave and the save go to $XDG_STATE_HOME/mien and a banner says so.
 The harness (Xvfb, xdotool, the layout report) is guilib.py.
 """
+import atexit
 import os
 import shutil
 import stat
@@ -43,6 +44,8 @@ def one_case(mien, assets, read_only):
             if r.returncode != 0 or os.access(photos, os.W_OK):
                 shutil.rmtree(work, ignore_errors=True)
                 return "SKIPPED (cannot make a read-only folder here: %s)" % r.stdout.strip()
+            # Without a private namespace (a chroot) the mount would outlive a failed test.
+            atexit.register(subprocess.run, ["umount", photos], stderr=subprocess.DEVNULL, check=False)
 
     with guilib.GuiApp(mien, [photo], work, tag=tag + "-1", env=env, window_name="face.png") as app:
         layout = app.wait("the app to show " + photo, lambda l: "annotate" in l["views"]

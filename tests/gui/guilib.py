@@ -340,6 +340,14 @@ def main(script, inner, tools=("xvfb-run", "xdotool", "import", "convert"), wind
         return
     cmd = ["xvfb-run", "-a", "-s", "-screen 0 %dx%dx24" % window, sys.executable, os.path.abspath(script), "--inner"]
     if private_mounts and os.geteuid() == 0 and shutil.which("unshare"):
-        cmd = ["unshare", "-m", "--propagation", "private"] + cmd
+        # In a chroot (a fresh machine made with debootstrap) "/" is no mount point and
+        # unshare cannot make it private: then the test runs in the host's namespace and
+        # undoes its own mounts (or skips the part that needs one).
+        probe = subprocess.run(["unshare", "-m", "--propagation", "private", "true"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if probe.returncode == 0:
+            cmd = ["unshare", "-m", "--propagation", "private"] + cmd
+        else:
+            print("note: no private mount namespace here (unshare failed); mounts are undone by the test")
     r = subprocess.run(cmd, env=dict(os.environ, MIEN=mien, MIEN_ASSETS=assets))
     sys.exit(r.returncode)
