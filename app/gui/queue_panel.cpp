@@ -81,10 +81,11 @@ void draw_queue_strip(App& app) {
     draw->AddRectFilled(at, ImVec2(at.x + tile_w, at.y + tile_h), IM_COL32(36, 36, 42, 255), 3.0f);
     draw->AddRectFilled(at, ImVec2(at.x + 6, at.y + tile_h), state_colour(it.state), 3.0f);
     if (const unsigned tex = thumbnail_texture(*app.thumbnails, it.photo)) {
-      const auto [w, h] = app.thumbnails->sizes[it.photo];
-      const float s = thumb / static_cast<float>(std::max(w, h));
-      const ImVec2 min(at.x + 8 + (thumb - w * s) / 2, at.y + 2 + (thumb - h * s) / 2);
-      draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), min, ImVec2(min.x + w * s, min.y + h * s));
+      const auto [thumb_w, thumb_h] = app.thumbnails->sizes[it.photo];
+      const float w = static_cast<float>(thumb_w), th = static_cast<float>(thumb_h);
+      const float s = thumb / std::max(w, th);
+      const ImVec2 min(at.x + 8 + (thumb - w * s) / 2, at.y + 2 + (thumb - th * s) / 2);
+      draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), min, ImVec2(min.x + w * s, min.y + th * s));
     }
     if (open) draw->AddRect(at, ImVec2(at.x + tile_w, at.y + tile_h), IM_COL32(255, 60, 230, 255), 3.0f, 0, 2.0f);
     const float tx = at.x + thumb + 12;

@@ -47,7 +47,7 @@ Shape scaled(const Shape& points, const Shape& neutral, const Shape& target, con
 
 }  // namespace
 
-bool keeps_triangles(const Mesh& mesh, const Shape& neutral, const Shape& points) {
+bool keeps_triangles(const Mesh& mesh, const Shape& /*neutral: the mesh holds it*/, const Shape& points) {
   return keeps(mesh, mesh.triangles, moved_vertices(mesh, points), flat_tolerance(mesh));
 }
 
