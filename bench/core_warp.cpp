@@ -74,6 +74,27 @@ void BM_slider_frame(benchmark::State& state) {
   state.SetLabel(mode == mien::WarpMode::smooth ? "smooth" : "triangles");
 }
 
+/// The same, plus what the app also draws per frame: overlay_layer (the expression
+/// texture's folds and the mouth interior) composited over the warp, i.e. render_face.
+/// The synthetic face has no real skin, but the layers' cost depends on the moved
+/// points' extent, not on the pixels.
+void BM_slider_frame_with_layers(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const mien::WarpMode mode = state.range(1) ? mien::WarpMode::smooth : mien::WarpMode::triangles;
+  const mien::Image photo = mien::test::test_picture(size, size, 3);
+  const mien::FaceRig rig = mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true});
+  const auto model = mien::load_model(mien::asset_path("models/additive.json"));
+  const mien::EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
+  int frame = 0;
+  for (auto _ : state) {
+    const mien::SynthesizedFace face = mien::synthesize_face(rig, *model, settings[frame++ % 2]);
+    const mien::Image out = mien::render_face(photo, rig, face, {1});
+    benchmark::DoNotOptimize(out.pixels.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(mode == mien::WarpMode::smooth ? "smooth" : "triangles");
+}
+
 /// The expression alone (model + FCPs + field + fold-overs), no warp.
 void BM_smooth_deform(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
@@ -103,5 +124,6 @@ void BM_smooth_rig(benchmark::State& state) {
 
 BENCHMARK(BM_warp_smooth)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_slider_frame)->ArgsProduct({{1024}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_slider_frame_with_layers)->ArgsProduct({{1024}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_smooth_deform)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_smooth_rig)->Arg(1024)->Unit(benchmark::kMillisecond);
