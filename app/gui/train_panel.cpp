@@ -13,6 +13,7 @@
 #include "mien/emotion.h"
 #include "mien/error.h"
 #include "mien/rbf.h"
+#include "mien/training_progress.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -69,11 +70,22 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
     }
     const auto samples = s.edit.training.training_samples(*s.schema);
     // A background job (background_job.h): automatic sigma on a large set takes seconds.
-    // The core reports no progress yet: the bar shows the job going on, not how far.
+    // The core's progress callback (training_progress.h) drives the bar and hears Cancel.
     const std::string file = s.training_doc.path.string();
     const bool started = app.job.start("Train " + options.kind, [this, &app, samples, options, file](JobControl& c) -> JobApply {
-      c.progress(-1, "training on " + std::to_string(samples.size()) + " samples");
-      auto result = std::make_shared<TrainResult>(train_model(samples, options, file));
+      const std::string count = std::to_string(samples.size()) + " samples";
+      c.progress(-1, "training on " + count);
+      TrainOptions with_progress = options;
+      with_progress.progress = [&c, count](const TrainingProgress& p) {
+        c.progress(p.fraction, p.stage + " (" + count + ")");
+        return !c.cancelled();
+      };
+      std::shared_ptr<TrainResult> result;
+      try {
+        result = std::make_shared<TrainResult>(train_model(samples, with_progress, file));
+      } catch (const TrainingCancelled&) {
+        return {};  // Cancel: nothing to apply, the old model stays
+      }
       return [this, &app, result, options] {
         app.new_model(std::move(*result));
         sigma = static_cast<float>(app.state.model.report->sigma);
