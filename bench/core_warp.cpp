@@ -2,6 +2,8 @@
 // 1024^2 and 2048^2; single-threaded and with every hardware thread. The "moving"
 // variants move every vertex (anchors too), so no triangle can be copied unchanged.
 
+#include <memory>
+
 #include <benchmark/benchmark.h>
 
 #include "mien/model.h"
@@ -55,23 +57,39 @@ void BM_warp_smooth(benchmark::State& state) {
 
 /// range(0) = image side, range(1) = 0 triangles / 1 smooth. Frames alternate between
 /// two slider settings, so every frame computes a new expression and a new warp.
-void BM_slider_frame(benchmark::State& state) {
-  const int size = static_cast<int>(state.range(0));
-  const mien::WarpMode mode = state.range(1) ? mien::WarpMode::smooth : mien::WarpMode::triangles;
-  const mien::Image photo = mien::test::test_picture(size, size, 3);
-  const mien::FaceRig rig = mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true});
-  const auto model = mien::load_model(mien::asset_path("models/additive.json"));
-  const mien::EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
-  mien::Image dst = photo;
+/// What both slider benchmarks share: the photo, its rig in the asked mode, the bundled
+/// additive model and the two slider settings the frames alternate between.
+struct SliderFrames {
+  explicit SliderFrames(const benchmark::State& state)
+      : size(static_cast<int>(state.range(0))),
+        mode(state.range(1) ? mien::WarpMode::smooth : mien::WarpMode::triangles),
+        photo(mien::test::test_picture(size, size, 3)),
+        rig(mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true})),
+        model(mien::load_model(mien::asset_path("models/additive.json"))) {}
+  mien::SynthesizedFace next() { return mien::synthesize_face(rig, *model, settings[frame++ % 2]); }
+  const char* label() const { return mode == mien::WarpMode::smooth ? "smooth" : "triangles"; }
+
+  int size;
+  mien::WarpMode mode;
+  mien::Image photo;
+  mien::FaceRig rig;
+  std::unique_ptr<mien::ExpressionModel> model;
+  mien::EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
   int frame = 0;
+};
+
+void BM_slider_frame(benchmark::State& state) {
+  SliderFrames frames(state);
+  const mien::FaceRig& rig = frames.rig;
+  mien::Image dst = frames.photo;
   for (auto _ : state) {
-    const mien::SynthesizedFace face = mien::synthesize_face(rig, *model, settings[frame++ % 2]);
-    mien::warp_triangles(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, dst, {1});
+    const mien::SynthesizedFace face = frames.next();
+    mien::warp_triangles(frames.photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, dst, {1});
     benchmark::DoNotOptimize(dst.pixels.data());
     benchmark::ClobberMemory();
   }
   state.counters["triangles"] = static_cast<double>(rig.mesh.triangles.size());
-  state.SetLabel(mode == mien::WarpMode::smooth ? "smooth" : "triangles");
+  state.SetLabel(frames.label());
 }
 
 /// The same, plus what the app also draws per frame: overlay_layer (the expression
@@ -79,20 +97,13 @@ void BM_slider_frame(benchmark::State& state) {
 /// The synthetic face has no real skin, but the layers' cost depends on the moved
 /// points' extent, not on the pixels.
 void BM_slider_frame_with_layers(benchmark::State& state) {
-  const int size = static_cast<int>(state.range(0));
-  const mien::WarpMode mode = state.range(1) ? mien::WarpMode::smooth : mien::WarpMode::triangles;
-  const mien::Image photo = mien::test::test_picture(size, size, 3);
-  const mien::FaceRig rig = mien::build_face_rig(mien::test::neutral_face(size, size), size, size, {mode, true});
-  const auto model = mien::load_model(mien::asset_path("models/additive.json"));
-  const mien::EmotionVector settings[2] = {{0, 0, 0, 0.3, 1.0, 0}, {0.8, 0, 0, 0, 0.6, 0}};
-  int frame = 0;
+  SliderFrames frames(state);
   for (auto _ : state) {
-    const mien::SynthesizedFace face = mien::synthesize_face(rig, *model, settings[frame++ % 2]);
-    const mien::Image out = mien::render_face(photo, rig, face, {1});
+    const mien::Image out = mien::render_face(frames.photo, frames.rig, frames.next(), {1});
     benchmark::DoNotOptimize(out.pixels.data());
     benchmark::ClobberMemory();
   }
-  state.SetLabel(mode == mien::WarpMode::smooth ? "smooth" : "triangles");
+  state.SetLabel(frames.label());
 }
 
 /// The expression alone (model + FCPs + field + fold-overs), no warp.
