@@ -9,23 +9,15 @@
 #include "mien/defaults.h"
 #include "mien/emotion.h"
 #include "mien/paths.h"
+#include "isolated_config.h"
 #include "test_common.h"
 
 using namespace mien;
 using namespace mien::gui;
 namespace fs = std::filesystem;
+using mien::test::IsolatedConfig;
 
 namespace {
-
-/// A private config folder, so the recent-files list of the user running the tests is
-/// never touched.
-struct IsolatedConfig {
-  IsolatedConfig() {
-    dir = mien::test::temp_dir("app-config");
-    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
-  }
-  fs::path dir;
-};
 
 AppOptions options(std::vector<std::string> files = {}) {
   AppOptions o;

@@ -14,21 +14,15 @@
 #include "mien/defaults.h"
 #include "mien/face_set.h"
 #include "mien/paths.h"
+#include "isolated_config.h"
 #include "test_common.h"
 
 using namespace mien;
 using namespace mien::gui;
 namespace fs = std::filesystem;
+using mien::test::IsolatedConfig;
 
 namespace {
-
-struct IsolatedConfig {
-  IsolatedConfig() {
-    dir = mien::test::temp_dir("app-training-config");
-    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
-  }
-  fs::path dir;
-};
 
 AppOptions options(std::vector<std::string> files = {}) {
   AppOptions o;
