@@ -27,7 +27,8 @@ bool has_edge(const mien::Mesh& mesh, int u, int w) {
 int missing_inner_edges(const mien::Shape& face, int width, int height) {
   const mien::Mesh mesh = mien::build_face_mesh(face, width, height);
   int missing = 0;
-  for (const auto& [u, w] : mien::Schema::fcp30().contour_edges()) {
+  for (const auto& edge : mien::Schema::fcp30().contour_edges()) {
+    const int u = edge.first, w = edge.second;  // not a structured binding: clang 14's INFO lambda cannot capture one
     INFO("contour edge ", u, "-", w);
     // The inner lip lines (26-27-28, 26-29-28) lie within a hair of each other when the
     // mouth is closed; there a segment may be unrecoverable (it touches a vertex).
