@@ -74,9 +74,9 @@ ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, 
   return draw_mouth_interior(neutral_photo, rig, face.points);
 }
 
-ImageLayer expression_texture_layer(const FaceRig& rig, const SynthesizedFace& face) {
+ImageLayer expression_texture_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
   if (!rig.options.expression_texture) return {};
-  return draw_expression_texture(rig, face.points);
+  return draw_expression_texture(neutral_photo, rig, face);
 }
 
 ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above) {
@@ -107,7 +107,7 @@ ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above) {
 }
 
 ImageLayer overlay_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
-  return stack_layers(expression_texture_layer(rig, face), mouth_interior_layer(neutral_photo, rig, face));
+  return stack_layers(expression_texture_layer(neutral_photo, rig, face), mouth_interior_layer(neutral_photo, rig, face));
 }
 
 namespace {

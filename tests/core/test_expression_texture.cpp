@@ -27,10 +27,15 @@ EmotionVector single(std::size_t e, double t) {
 }
 
 /// Sum of the layer's alpha, in units of one fully opaque pixel: how much ink it has.
-double ink(const ImageLayer& layer) {
+/// folds_only: only the folds' black and white pixels (not the raised lids' colours).
+double ink(const ImageLayer& layer, bool folds_only = false) {
   double sum = 0;
   for (int y = 0; y < layer.rgba.height; ++y)
-    for (int x = 0; x < layer.rgba.width; ++x) sum += layer.rgba.at(x, y, 3) / 255.0;
+    for (int x = 0; x < layer.rgba.width; ++x) {
+      const int r = layer.rgba.at(x, y, 0);
+      if (folds_only && !((r == 0 || r == 255) && layer.rgba.at(x, y, 1) == r && layer.rgba.at(x, y, 2) == r)) continue;
+      sum += layer.rgba.at(x, y, 3) / 255.0;
+    }
   return sum;
 }
 
@@ -52,9 +57,9 @@ TEST_CASE("expression texture: nothing at the neutral face, nothing when switche
   const FaceRig rig = build_face_rig(face.points, face.photo.width, face.photo.height);
   const FoldDepths none = measure_fold_depths(rig.neutral, rig.neutral);
   CHECK_FALSE(none.any());
-  CHECK(draw_expression_texture(rig, rig.neutral).empty());
+  CHECK(draw_expression_texture(face.photo, rig, deform_face(rig, rig.neutral)).empty());
   const SynthesizedFace neutral = synthesize_face(rig, *model, EmotionVector{});
-  CHECK(expression_texture_layer(rig, neutral).empty());
+  CHECK(expression_texture_layer(face.photo, rig, neutral).empty());
   // The whole rendering at all sliders 0 is the photo through the warp, unchanged.
   CHECK(render_face(face.photo, rig, neutral) == warp_image(face.photo, rig.mesh.vertices, neutral.moved,
                                                             rig.mesh.triangles));
@@ -65,8 +70,8 @@ TEST_CASE("expression texture: nothing at the neutral face, nothing when switche
   for (std::size_t e = 0; e < kEmotionCount; ++e) {
     CAPTURE(kEmotionNames[e]);
     const SynthesizedFace s = synthesize_face(rig, *model, single(e, 1.0));
-    CHECK_FALSE(expression_texture_layer(rig, s).empty());
-    CHECK(expression_texture_layer(plain, synthesize_face(plain, *model, single(e, 1.0))).empty());
+    CHECK_FALSE(expression_texture_layer(face.photo, rig, s).empty());
+    CHECK(expression_texture_layer(face.photo, plain, synthesize_face(plain, *model, single(e, 1.0))).empty());
   }
   // Off: render_face is the warp and the mouth interior alone, as before the texture.
   const SynthesizedFace angry = synthesize_face(plain, *model, single(2, 1.0));
@@ -128,20 +133,28 @@ TEST_CASE("expression texture: grows monotonically along every slider, stays ins
     const FaceFrame frame = FaceFrame::of(rig.neutral);
     for (std::size_t e = 0; e < kEmotionCount; ++e) {
       CAPTURE(kEmotionNames[e]);
-      double previous = 0;
+      double previous = 0, previous_drawn = 0;
       for (int step = 0; step <= 10; ++step) {
         const double t = kEmotionRange.max * step / 10.0;
         CAPTURE(t);
         const SynthesizedFace face = synthesize_face(rig, *model, single(e, t));
-        const ImageLayer layer = expression_texture_layer(rig, face);
-        const double amount = ink(layer);
+        const ImageLayer layer = expression_texture_layer(photo, rig, face);
         if (step == 0) CHECK(layer.empty());
         // Monotone: each depth is a non-decreasing ramp of one motion, and the authored
-        // emotions' motions grow with the slider, so their ink never falls back (1%
-        // slack: the fold limiter may hold a point back, test_plausible_range). Happy's
-        // degrees are five measured smile groups whose shapes differ a little: its
-        // ink falls by up to 3.1% from 0.9 to 1 (London 001, 131), so 5% there.
-        CHECK(amount >= previous * (e == 0 ? 0.95 : 0.99));
+        // emotions' motions grow with the slider, so the folds' ink (drawn without the
+        // photo, which only masks and deepens them) never falls back (1% slack: the fold
+        // limiter may hold a point back, test_plausible_range). Happy's degrees are five
+        // measured smile groups whose shapes differ a little: its ink falls by up to
+        // 3.1% from 0.9 to 1 (London 001, 131), so 5% there.
+        const double drawn = ink(draw_expression_texture(Image{}, rig, face));
+        CHECK(drawn >= previous_drawn * (e == 0 ? 0.95 : 0.99));
+        previous_drawn = std::max(previous_drawn, drawn);
+        // On the photo, forehead lines that rise under a fringe are masked (London 143's
+        // surprise loses 8% of its ink from 0.9 to 1, 045's 4%): 12% slack there. The
+        // raised lids are left out: they give way to the lower-lid FCPs' own rise
+        // (test_texture_photo.cpp).
+        const double amount = ink(layer, true);
+        CHECK(amount >= previous * (e == 0 ? 0.95 : 0.88));
         previous = std::max(previous, amount);
         if (layer.empty()) continue;
         ++layers;
@@ -185,7 +198,7 @@ TEST_CASE("expression texture: the folds are where the Action Units put them") {
   const Box glabella{-0.35, 0.35, 1.1, 1.9}, forehead{-2.0, 2.0, 2.0, 3.6}, nose{-0.4, 0.4, 0.45, 1.1},
       below_corners{-1.0, 1.0, -1.4, -0.85};
   const auto ink_in = [&](std::size_t e, const Box& b) {
-    const ImageLayer layer = expression_texture_layer(rig, synthesize_face(rig, *model, single(e, 1.0)));
+    const ImageLayer layer = expression_texture_layer(face.photo, rig, synthesize_face(rig, *model, single(e, 1.0)));
     double sum = 0;
     for (int y = 0; y < layer.rgba.height; ++y)
       for (int x = 0; x < layer.rgba.width; ++x) {
@@ -202,7 +215,7 @@ TEST_CASE("expression texture: the folds are where the Action Units put them") {
   CHECK(ink_in(angry, glabella) > 30);
   CHECK(ink_in(angry, glabella) > 5 * ink_in(happy, glabella));
   CHECK(ink_in(angry, glabella) > 5 * ink_in(surprised, glabella));
-  CHECK(ink_in(surprised, forehead) > 200);
+  CHECK(ink_in(surprised, forehead) > 80);  // thin, broken lines (127 here; 200+ when they were ruled)
   CHECK(ink_in(angry, forehead) == 0.0);
   CHECK(ink_in(happy, forehead) == 0.0);
   CHECK(ink_in(disgusted, nose) > 50);
@@ -216,7 +229,7 @@ TEST_CASE("expression texture: a shadow multiplies the photo (hue kept), a highl
   const BundledFace face = bundled_face();
   const auto model = load_model(asset_path(kDefaultModel));
   const FaceRig rig = build_face_rig(face.points, face.photo.width, face.photo.height);
-  const ImageLayer layer = expression_texture_layer(rig, synthesize_face(rig, *model, single(2, 1.0)));
+  const ImageLayer layer = expression_texture_layer(face.photo, rig, synthesize_face(rig, *model, single(2, 1.0)));
   REQUIRE_FALSE(layer.empty());
   int shadows = 0, highlights = 0, darkest = 255;
   Image skin(face.photo.width, face.photo.height, 3, 0);

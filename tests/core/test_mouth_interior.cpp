@@ -262,13 +262,18 @@ TEST_CASE("mouth interior: opened mouths on London faces no longer show stretche
                         {"jaw opened by 0.3 of the mouth width", {}, 0.3}};
   constexpr double kMaxShare = 0.20;       // the issue's bar
   constexpr double kOpenedPx = 3.0;        // the issue's "parted by more than 3 px"
+  for (const WarpMode mode : {WarpMode::triangles, WarpMode::smooth})
   for (const Case& c : cases) {
+    CAPTURE(warp_mode_name(mode));
+    SynthesisOptions options;
+    options.warp = mode;
     int faces = 0, opened = 0, failing = 0;
     double worst = 0, sum_with = 0, sum_without = 0, min_without = 1;
+    std::string worst_subject;
     for (const FacePair& pair : set.pairs("dlib")) {
       const Image photo = load_image(set.image_path(*pair.neutral));
       const Shape& neutral = pair.neutral->points;
-      const FaceRig rig = build_face_rig(neutral, photo.width, photo.height);
+      const FaceRig rig = build_face_rig(neutral, photo.width, photo.height, options);
       const SynthesizedFace face =
           c.jaw > 0 ? deform_face(rig, test::open_jaw(rig.neutral, c.jaw)) : synthesize_face(rig, *model, c.emotion);
       ++faces;
@@ -283,15 +288,15 @@ TEST_CASE("mouth interior: opened mouths on London faces no longer show stretche
                   << " without");
       CHECK(with <= kMaxShare);
       failing += with > kMaxShare;
-      worst = std::max(worst, with);
+      if (with >= worst) worst = with, worst_subject = pair.neutral->subject;
       sum_with += with;
       sum_without += without;
       min_without = std::min(min_without, without);
     }
     CHECK(faces == 69);
-    MESSAGE(std::setprecision(3) << std::string(c.name) << ": " << opened << " of " << faces << " faces parted by more than "
+    MESSAGE(std::setprecision(3) << warp_mode_name(mode) << ", " << std::string(c.name) << ": " << opened << " of " << faces << " faces parted by more than "
                                  << kOpenedPx << " px; pixels in the lips' colour: mean " << (opened ? sum_with / opened : 0)
-                                 << " (worst " << worst << ", over 20%: " << failing << ") with the layer, mean "
+                                 << " (worst " << worst << " on " << worst_subject << ", over 20%: " << failing << ") with the layer, mean "
                                  << (opened ? sum_without / opened : 0) << " (least " << min_without
                                  << ") without");
     if (c.jaw > 0) CHECK(opened == faces);  // the explicit shapes always open

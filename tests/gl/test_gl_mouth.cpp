@@ -215,7 +215,7 @@ TEST_CASE("GL expression texture matches the CPU on London faces (every emotion 
       const FaceRig rig = build_face_rig(pair.neutral->points, photo.width, photo.height);
       const SynthesizedFace face = synthesize_face(rig, *model, emotion);
       REQUIRE(face.foldovers.empty());  // test_plausible_range: none on any London face
-      const ImageLayer texture = expression_texture_layer(rig, face);
+      const ImageLayer texture = expression_texture_layer(photo, rig, face);
       REQUIRE_FALSE(texture.empty());
       const ImageLayer layer = overlay_layer(photo, rig, face);
       const Image cpu = render_face(photo, rig, face);

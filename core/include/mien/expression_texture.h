@@ -53,11 +53,14 @@ struct FoldDepths {
   double lids = 0;          ///< AU6/7: lower lids raised
   double chin = 0;          ///< AU17: lower lip pushed up
   double corners_down = 0;  ///< AU15: mouth corners lowered
+  /// AU6: how far (base units) the lower lids still rise over the eyes, drawn by the
+  /// layer: a smile's lift less what the lower-lid FCPs already rose (lid_raise.h).
+  double eye_narrowing = 0;
 
   bool any() const {
     for (double f : forehead)
       if (f > 0) return true;
-    return frown > 0 || brow_shadow > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0;
+    return frown > 0 || brow_shadow > 0 || eye_narrowing > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0;
   }
 };
 
@@ -65,12 +68,14 @@ struct FoldDepths {
 /// order). DataError when either face frame is degenerate or a size is not the schema's.
 FoldDepths measure_fold_depths(const Shape& neutral, const Shape& synthesized);
 
-/// The texture layer (black shadows and faint white highlights, straight alpha) for
-/// `synthesized` FCPs on the rig's neutral face: empty when no fold has any depth. Its
+/// The texture layer (black shadows and faint white highlights, straight alpha) for the
+/// synthesized `face` on the rig's neutral face: empty when no fold has any depth. Its
 /// pixels lie within the face: horizontally within the outer brow ends widened by 15% of
 /// their distance, vertically from 2.6 base above the eye line to 0.6 base below the
-/// lower lip (forehead lines to chin crease). Photo-independent: a shadow multiplies
-/// the photo, so dark and light skin get the same relative fold.
-ImageLayer draw_expression_texture(const FaceRig& rig, const Shape& synthesized);
+/// lower lip (forehead lines to chin crease). A shadow multiplies the photo, so dark and
+/// light skin get the same relative fold. The neutral photo (rig-sized; may be empty)
+/// shapes the forehead lines: none over hair or brows, and the creases it shows at rest
+/// deepen (skin_relief.h); an empty photo gives the lines alone.
+ImageLayer draw_expression_texture(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
 }  // namespace mien

@@ -109,9 +109,10 @@ struct ImageLayer {
 /// the rig's options disable it or the lips part no further than in the photo.
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
-/// The folds and wrinkles of this expression (expression_texture.h): empty when the
-/// rig's options disable them or the face is at its neutral.
-ImageLayer expression_texture_layer(const FaceRig& rig, const SynthesizedFace& face);
+/// The folds and wrinkles of this expression (expression_texture.h), shaped by the
+/// neutral photo's skin: empty when the rig's options disable them or the face is at its
+/// neutral.
+ImageLayer expression_texture_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
 /// `above` over `below` as one layer (straight alpha, over the union of both boxes);
 /// either one when the other is empty.
