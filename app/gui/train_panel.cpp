@@ -133,18 +133,25 @@ void TrainPanel::draw_side(App& app) {
   } catch (const std::exception& e) {
     sample_problem = e.what();
   }
-  if (ImGui::BeginCombo("kind", kind.c_str())) {
+  // The GUI tests aim at the closed combo (train.kind) and, once it is open, at its
+  // choices (train.kind.<kind>): while open, the last item is inside the popup.
+  const bool kind_open = ImGui::BeginCombo("kind", kind.c_str());
+  if (!kind_open) app.layout.item("train.kind");
+  if (kind_open) {
     for (const std::string& k : model_kinds()) {
       if (ImGui::Selectable(k.c_str(), k == kind)) {
         kind = k;
         if (auto paper = paper_sigma(k)) sigma = static_cast<float>(*paper);
       }
+      app.layout.item("train.kind." + k);
     }
     ImGui::EndCombo();
   }
   app.layout.text("train.kind", kind);
   ImGui::Checkbox("automatic sigma (leave-one-out)", &automatic_sigma);
+  app.layout.item("train.auto_sigma");
   app.layout.value("train.auto_sigma", automatic_sigma ? 1 : 0);
+  app.layout.value("train.sigma", static_cast<double>(sigma));
   ImGui::BeginDisabled(automatic_sigma);
   ImGui::SliderFloat("sigma", &sigma, 0.05f, 3.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
   ImGui::EndDisabled();

@@ -28,4 +28,7 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(train_smiles gui_train_smiles.py 240)
   mien_gui_test(mix_neutral gui_mix_neutral.py 240)
   mien_gui_test(view_edges gui_view_edges.py 300)
+  # Issue 12: the Train panel's bar moves on 3,000 samples, Cancel keeps the old model
+  # and applies nothing; a second training completes and equals the CLI's.
+  mien_gui_test(train_cancel gui_train_cancel.py 400)
 endif()
