@@ -52,13 +52,19 @@ bool keeps_triangles(const Mesh& mesh, const Shape& /*neutral: the mesh holds it
 }
 
 Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized) {
+  return limit_folds(mesh, neutral, synthesized, {}, {0.0, 1.0});
+}
+
+Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized,
+                  const std::vector<DerivedPoint>& derived, Vec2 down) {
   const Schema& schema = Schema::fcp30();
   if (synthesized.size() != schema.size() || neutral.size() != schema.size() ||
-      mesh.landmark_count != schema.size())
+      mesh.landmark_count != schema.size() || mesh.derived_count != derived.size())
     return synthesized;
   const double tolerance = flat_tolerance(mesh);
   auto ok = [&](const std::vector<Triangle>& triangles, const Shape& p) {
-    return keeps(mesh, triangles, moved_vertices(mesh, p), tolerance);
+    if (derived.empty()) return keeps(mesh, triangles, moved_vertices(mesh, p), tolerance);
+    return keeps(mesh, triangles, moved_vertices(mesh, p, move_derived_points(derived, neutral, p, down)), tolerance);
   };
   if (ok(mesh.triangles, synthesized)) return synthesized;
   // Each group alone (the others at the neutral), judged on the triangles that touch

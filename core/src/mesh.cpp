@@ -57,16 +57,25 @@ void check_landmarks(const Shape& landmarks, const char* what) {
 }  // namespace
 
 Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height, double ring_margin) {
+  return build_face_mesh(landmarks, {}, image_width, image_height, ring_margin);
+}
+
+Mesh build_face_mesh(const Shape& landmarks, const std::vector<Vec2>& derived, int image_width, int image_height,
+                     double ring_margin) {
   MIEN_ASSERT(image_width > 0 && image_height > 0 && ring_margin >= 0.0, "face mesh: image size and ring margin");
   check_landmarks(landmarks, "face mesh");
+  check_landmarks(derived.empty() ? landmarks : derived, "face mesh (derived points)");
   Mesh mesh;
   mesh.vertices = landmarks;
+  mesh.vertices.insert(mesh.vertices.end(), derived.begin(), derived.end());
   mesh.landmark_count = landmarks.size();
+  mesh.derived_count = derived.size();
 
-  // The ring: an ellipse through the corners of the landmarks' bounding box (semi-axes
-  // sqrt(2) times the half sides), grown by ring_margin times the face size.
+  // The ring: an ellipse through the corners of the bounding box of the landmarks and
+  // derived points (semi-axes sqrt(2) times the half sides), grown by ring_margin times
+  // the face size.
   Vec2 lo = landmarks.front(), hi = landmarks.front();
-  for (const Vec2& p : landmarks) {
+  for (const Vec2& p : mesh.vertices) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
@@ -128,6 +137,13 @@ std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks) {
   MIEN_ASSERT_EQ(landmarks.size(), mesh.landmark_count, "moved_vertices: one point per landmark of the mesh");
   std::vector<Vec2> out = mesh.vertices;
   std::copy(landmarks.begin(), landmarks.end(), out.begin());
+  return out;
+}
+
+std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks, const std::vector<Vec2>& derived) {
+  MIEN_ASSERT_EQ(derived.size(), mesh.derived_count, "moved_vertices: one point per derived point of the mesh");
+  std::vector<Vec2> out = moved_vertices(mesh, landmarks);
+  std::copy(derived.begin(), derived.end(), out.begin() + static_cast<std::ptrdiff_t>(mesh.landmark_count));
   return out;
 }
 

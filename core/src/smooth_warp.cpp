@@ -225,25 +225,14 @@ SmoothWarpRig build_smooth_warp(const Shape& neutral, int width, int height, Mes
       names.derived("lid", SlitSide::none, outer, bottom, inner, t, rig.centres);
     }
   }
-  // Chin and jaw: one base below the lower lip, and below the mouth corners a little
-  // outward, taking a share of the lower lip's downward move (a jaw that drops).
-  const int lower_mid = names.index("lip.lower.mid");
-  const struct {
-    const char* point;
-    Vec2 offset;  // normalized
-    double share;
-    const char* what;
-  } jaw[] = {{"lip.lower.mid", {0.0, -1.1}, 0.7, "chin"},
-             {"lip.lower.L", {0.0, -1.0}, 0.6, "chin"},
-             {"lip.lower.R", {0.0, -1.0}, 0.6, "chin"},
-             {"mouth.L.corner", {-0.25, -0.9}, 0.35, "jaw"},
-             {"mouth.R.corner", {0.25, -0.9}, 0.35, "jaw"}};
-  for (const auto& j : jaw) {
+  // The derived points (the same as the triangle mode's mesh has): chin and jaw,
+  // nasolabial region, nose, cheeks.
+  rig.derived = place_derived_points(neutral, schema);
+  for (std::size_t k = 0; k < rig.derived.size(); ++k) {
     FieldCentre c;
-    c.neutral = frame.from_normalized(face[static_cast<std::size_t>(names.index(j.point))] + j.offset);
-    c.jaw_point = lower_mid;
-    c.jaw_share = j.share;
-    c.what = j.what;
+    c.neutral = rig.derived[k].neutral;
+    c.derived = static_cast<int>(k);
+    c.what = rig.derived[k].kind;
     rig.centres.push_back(c);
   }
 
@@ -330,14 +319,16 @@ std::vector<Vec2> centre_displacements(const SmoothWarpRig& rig, const Shape& ne
   const auto move = [&](int p) {
     return points[static_cast<std::size_t>(p)] - neutral[static_cast<std::size_t>(p)];
   };
+  std::vector<Vec2> moves(neutral.size());
+  for (std::size_t i = 0; i < neutral.size(); ++i) moves[i] = move(static_cast<int>(i));
   std::vector<Vec2> out;
   out.reserve(rig.centres.size() + 1);
   for (const FieldCentre& c : rig.centres) {
     Vec2 d{0.0, 0.0};
-    for (const CentreTerm& t : c.terms) d += t.weight * move(t.point);
-    if (c.jaw_point >= 0) {
-      const double drop = glm::dot(move(c.jaw_point), rig.down);
-      if (drop > 0.0) d += c.jaw_share * drop * rig.down;
+    if (c.derived >= 0) {
+      d = derived_motion(rig.derived[static_cast<std::size_t>(c.derived)], moves, rig.down);
+    } else {
+      for (const CentreTerm& t : c.terms) d += t.weight * move(t.point);
     }
     out.push_back(d);
   }

@@ -8,6 +8,7 @@
 #include "mien/fold_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
+#include "mien/schema.h"
 #include "mien/smooth_warp.h"
 
 namespace mien {
@@ -33,10 +34,15 @@ FaceRig build_face_rig(const Shape& neutral, int width, int height, const Synthe
   rig.height = height;
   rig.options = options;
   rig.fcp_mesh = build_face_mesh(rig.neutral, width, height);
+  rig.derived = place_derived_points(rig.neutral);
+  if (!rig.derived.empty()) rig.down = derived_down_direction(rig.neutral);
   switch (options.warp) {
-    case WarpMode::triangles:
-      rig.mesh = rig.fcp_mesh;
+    case WarpMode::triangles: {
+      std::vector<Vec2> at;
+      for (const DerivedPoint& p : rig.derived) at.push_back(p.neutral);
+      rig.mesh = build_face_mesh(rig.neutral, at, width, height);
       break;
+    }
     case WarpMode::smooth:
       rig.smooth = std::make_shared<const SmoothWarpRig>(build_smooth_warp(rig.neutral, width, height, rig.mesh));
       break;
@@ -50,12 +56,13 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
                     std::to_string(rig.neutral.size()));
   SynthesizedFace face;
   face.points = points;
+  face.derived = move_derived_points(rig.derived, rig.neutral, points, rig.down);
   if (rig.smooth) {
     const std::vector<Vec2> centre_moves = centre_displacements(*rig.smooth, rig.neutral, points);
     face.moved = smooth_moved_vertices(*rig.smooth, rig.mesh.vertices, centre_moves);
     face.foldovers = smooth_foldovers(*rig.smooth, rig.mesh, face.moved);
   } else {
-    face.moved = moved_vertices(rig.mesh, points);
+    face.moved = moved_vertices(rig.mesh, points, face.derived);
     face.foldovers = find_foldovers(rig.mesh.triangles, rig.mesh.vertices, face.moved);
   }
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -66,7 +73,45 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
   const Shape points = model.synthesize(rig.neutral, emotion);
   // Lips that would pass through each other on this face are held where they touch.
-  return deform_face(rig, limit_folds(rig.fcp_mesh, rig.neutral, points));
+  // The triangle mode keeps its own mesh (the FCPs and the derived points) from folding;
+  // the smooth mode the paper's mesh over the FCPs (its dense mesh follows a smooth field).
+  if (rig.mesh.derived_count > 0)
+    return deform_face(rig, limit_folds(rig.mesh, rig.neutral, points, rig.derived, rig.down));
+  const Shape limited = limit_folds(rig.fcp_mesh, rig.neutral, points);
+  SynthesizedFace face = deform_face(rig, limited);
+  if (!rig.smooth || face.foldovers.empty()) return face;
+  // The smooth field can still fold its dense mesh where the paper's mesh does not (two
+  // emotions pressing and pulling the lips at once: sad + angry on 5 of 69 London faces
+  // before this). Hold the mouth's motion back as little as needed, by bisection as the
+  // fold limiter does (continuous in the model's shape), or the whole face's when the
+  // mouth alone cannot keep it.
+  const Schema& schema = Schema::fcp30();
+  std::vector<int> group = schema.group("mouth");
+  const auto scaled = [&](double t) {
+    Shape p = limited;
+    for (int i : group) {
+      const auto k = static_cast<std::size_t>(i);
+      p[k] = rig.neutral[k] + t * (limited[k] - rig.neutral[k]);
+    }
+    return p;
+  };
+  if (limited.size() != schema.size() || !deform_face(rig, scaled(0.0)).foldovers.empty()) {
+    group.resize(limited.size());
+    for (std::size_t i = 0; i < group.size(); ++i) group[i] = static_cast<int>(i);
+  }
+  double lo = 0.0, hi = 1.0;
+  SynthesizedFace best = deform_face(rig, scaled(0.0));
+  while (hi - lo > 1e-3) {
+    const double mid = 0.5 * (lo + hi);
+    SynthesizedFace f = deform_face(rig, scaled(mid));
+    if (f.foldovers.empty()) {
+      lo = mid;
+      best = std::move(f);
+    } else {
+      hi = mid;
+    }
+  }
+  return best;
 }
 
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {

@@ -257,3 +257,35 @@ TEST_CASE("plausible range: touching inner lips are one point for the mesh, and 
   REQUIRE(apart);
   CHECK(mesh_landmarks(apart->points) == apart->points);
 }
+
+TEST_CASE("plausible range: the smooth warp folds nothing either, derived points included") {
+  // The smooth mode's dense mesh follows a field through the FCPs, the eyelids and the
+  // derived points (chin, jaw, cheeks, nose, nasolabial); the bundled default model over
+  // the range in steps of 0.05 and the five mixtures, on every face.
+  const std::vector<TestFace> all = faces();
+  REQUIRE(!all.empty());
+  const auto model = load_model(test::assets() / "models" / "additive.json");
+  int folded = 0, results = 0;
+  for (const TestFace& face : all) {
+    CAPTURE(face.name);
+    const FaceRig rig = build_face_rig(face.points, face.width, face.height, {WarpMode::smooth, true, false});
+    std::vector<EmotionVector> cases;
+    for (std::size_t e = 0; e < kEmotionCount; ++e)
+      for (int k = 1; k <= 20; ++k) cases.push_back(single(e, kEmotionRange.max * k / 20.0));
+    const char* pairs[5][2] = {{"happy", "sad"}, {"sad", "angry"}, {"angry", "fear"}, {"fear", "surprised"},
+                               {"happy", "surprised"}};
+    for (const auto& p : pairs) {
+      EmotionVector v{};
+      v[static_cast<std::size_t>(emotion_index(p[0]))] = 1.0;
+      v[static_cast<std::size_t>(emotion_index(p[1]))] = 1.0;
+      cases.push_back(v);
+    }
+    for (const EmotionVector& v : cases) {
+      const SynthesizedFace f = synthesize_face(rig, *model, v);
+      ++results;
+      if (!f.foldovers.empty() && folded++ < 5) MESSAGE(face.name << ": " << format_emotion(v) << " folds " << f.foldovers.size());
+    }
+  }
+  MESSAGE("smooth warp, additive: " << folded << " of " << results << " results fold");
+  CHECK(folded == 0);
+}

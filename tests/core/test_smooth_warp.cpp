@@ -148,13 +148,19 @@ TEST_CASE("smooth warp: vertex spacing and the support") {
       longest = std::max(longest, glm::distance(rig.mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])],
                                                 rig.mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>((k + 1) % 3)])]));
   CHECK(longest <= 1.5 * std::sqrt(2.0) * s.spacing_px + 1e-9);
-  // Centres: 30 FCPs, 8 lid points, 5 chin/jaw, 24 anchors.
+  // Centres: 30 FCPs, 8 lid points, the 16 derived points (derived_points.h: 3 chin,
+  // 2 jaw, 4 nasolabial, 3 nose, 4 cheek), 24 anchors.
   std::map<std::string, int> kinds;
   for (const FieldCentre& c : s.centres) ++kinds[c.what];
   CHECK(kinds["fcp"] == 30);
   CHECK(kinds["lid"] == 8);
-  CHECK(kinds["chin"] + kinds["jaw"] == 5);
+  CHECK(kinds["chin"] == 3);
+  CHECK(kinds["jaw"] == 2);
+  CHECK(kinds["nasolabial"] == 4);
+  CHECK(kinds["nose"] == 3);
+  CHECK(kinds["cheek"] == 4);
   CHECK(kinds["anchor"] == 24);
+  CHECK(s.derived.size() == 16);
 }
 
 TEST_CASE("smooth warp: anchors, everything outside the support and the image border stay put") {
@@ -327,20 +333,33 @@ TEST_CASE("smooth warp: a dropping jaw carries the chin") {
   int chins = 0;
   for (std::size_t j = 0; j < s.centres.size(); ++j)
     if (std::string(s.centres[j].what) == "chin") {
-      // 60-70% of the lower lip's 20 px, along the face's down direction.
+      // The derived rule: 90-95% of the lower lip's 20 px, along the face's down direction
+      // (the derived point's own motion, as the triangle mode moves it).
       const double along = glm::dot(moves[j], s.down);
-      CHECK(along > 0.6 * 20.0 * s.down.y - 1e-9);
-      CHECK(along < 0.7 * 20.0 * s.down.y + 1e-9);
+      CHECK(along > 0.9 * 20.0 * s.down.y - 1e-9);
+      CHECK(along < 0.95 * 20.0 * s.down.y + 1e-9);
       CHECK(glm::length(moves[j] - along * s.down) < 1e-9);
+      const DerivedPoint& d = s.derived[static_cast<std::size_t>(s.centres[j].derived)];
+      CHECK(glm::distance(s.centres[j].neutral, d.neutral) == 0.0);
       ++chins;
     }
   CHECK(chins == 3);
-  // A lower lip that rises leaves the chin where it is.
+  // The field at the chin's centre is its motion (the spline interpolates its centres).
+  for (std::size_t j = 0; j < s.centres.size(); ++j)
+    if (std::string(s.centres[j].what) == "chin") {
+      const Vec2 f = smooth_field_at(s, s.centres[j].neutral, SlitSide::none, moves);
+      CHECK(glm::distance(f, moves[j]) < 1e-6);
+    }
+  // A lower lip pressed up (AU17) lifts the chin by half as much; the cheeks stay.
   Shape pressed = neutral;
   pressed[static_cast<std::size_t>(point("lip.lower.mid"))].y -= 5.0;
   const std::vector<Vec2> still = centre_displacements(s, neutral, pressed);
-  for (std::size_t j = 0; j < s.centres.size(); ++j)
-    if (std::string(s.centres[j].what) == "chin") CHECK(still[j] == Vec2{0, 0});
+  for (std::size_t j = 0; j < s.centres.size(); ++j) {
+    const std::string what = s.centres[j].what;
+    if (s.centres[j].derived >= 0 && s.derived[static_cast<std::size_t>(s.centres[j].derived)].name == "chin")
+      CHECK(glm::distance(still[j], 0.5 * glm::dot(Vec2{0.0, -5.0}, s.down) * s.down) < 1e-9);
+    if (what == "cheek" || what == "jaw") CHECK(still[j] == Vec2{0, 0});
+  }
 }
 
 TEST_CASE("smooth warp: fold-overs are reported, lips that cross included") {

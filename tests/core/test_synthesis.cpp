@@ -10,16 +10,24 @@
 
 using namespace mien;
 
-TEST_CASE("synthesis: deform_face is the paper's mesh with the given points moved") {
+TEST_CASE("synthesis: deform_face is the face mesh (FCPs + derived points) with the given points moved") {
   const Shape neutral = test::neutral_face(400, 400);
   const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true});
-  const Mesh mesh = build_face_mesh(mesh_landmarks(neutral), 400, 400);  // its touching lips as one
-  REQUIRE(rig.neutral == mesh_landmarks(neutral));
+  REQUIRE(rig.neutral == mesh_landmarks(neutral));  // its touching lips as one
+  std::vector<Vec2> derived;
+  for (const DerivedPoint& p : place_derived_points(rig.neutral)) derived.push_back(p.neutral);
+  REQUIRE(derived.size() == 16);
+  const Mesh mesh = build_face_mesh(rig.neutral, derived, 400, 400);
   REQUIRE(rig.mesh.triangles == mesh.triangles);
+  REQUIRE(rig.mesh.vertices == mesh.vertices);
+  // The paper's mesh over the FCPs alone stays beside it (the smooth mode's fold limiter).
+  CHECK(rig.fcp_mesh.triangles == build_face_mesh(rig.neutral, 400, 400).triangles);
   Shape moved_points = rig.neutral;
   moved_points[24].y += 7.0;  // the lower lip drops 7 px
   const SynthesizedFace face = deform_face(rig, moved_points);
-  CHECK(face.moved == moved_vertices(mesh, moved_points));
+  CHECK(face.derived == move_derived_points(rig.derived, rig.neutral, moved_points, rig.down));
+  CHECK(face.moved == moved_vertices(mesh, moved_points, face.derived));
+  CHECK(face.derived[0].y > derived[0].y + 6.0);  // the chin went down with the lip (0.95 of it)
   CHECK(face.largest_move_px == doctest::Approx(7.0));
   CHECK(face.foldovers.empty());
   CHECK_THROWS_AS(deform_face(rig, Shape(29)), DataError);

@@ -10,6 +10,9 @@
 // neutral area. On most faces s = 1 and nothing changes (docs/evaluation.md gives how
 // often it engages on the London faces).
 
+#include <vector>
+
+#include "mien/derived_points.h"
 #include "mien/mesh.h"
 #include "mien/types.h"
 
@@ -26,6 +29,13 @@ inline constexpr double kKeptArea = 0.05;
 /// that do not move come back bit for bit; a shape that keeps every triangle comes back
 /// unchanged. Shapes other than FCP30 come back unchanged.
 Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized);
+
+/// The same for a mesh with derived points (Mesh::derived_count, the triangle mode's
+/// warp mesh): they move with the FCPs by `derived`'s rule (move_derived_points with the
+/// face's `down`), so their triangles are kept too. The rule is positively homogeneous,
+/// so scaling a group's FCP motion scales the derived motion it causes alike.
+Shape limit_folds(const Mesh& mesh, const Shape& neutral, const Shape& synthesized,
+                  const std::vector<DerivedPoint>& derived, Vec2 down);
 
 /// True when moving the mesh's landmarks to `points` keeps every triangle as above.
 bool keeps_triangles(const Mesh& mesh, const Shape& neutral, const Shape& points);

@@ -20,6 +20,9 @@ struct Mesh {
   std::vector<Vec2> vertices;          ///< pixels: landmarks, then anchors
   std::vector<Triangle> triangles;
   std::size_t landmark_count = 0;      ///< vertices[0 .. landmark_count) are landmarks
+  /// vertices[landmark_count .. landmark_count + derived_count) are derived points
+  /// (derived_points.h: moved by a rule of the landmarks' motion), then the anchors.
+  std::size_t derived_count = 0;
 };
 
 /// Anchors on the face ring of build_face_mesh.
@@ -45,6 +48,13 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Vec2>& points);
 Mesh build_face_mesh(const Shape& landmarks, int image_width, int image_height,
                      double ring_margin = 0.6);
 
+/// build_face_mesh with `derived` points (pixels; derived_points.h) as vertices right
+/// after the landmarks (Mesh::derived_count): the ring is drawn round the landmarks and
+/// the derived points together, and an FCP30 face keeps its lip lines as edges. With no
+/// derived points it is build_face_mesh.
+Mesh build_face_mesh(const Shape& landmarks, const std::vector<Vec2>& derived, int image_width, int image_height,
+                     double ring_margin = 0.6);
+
 /// The neutral landmarks a face rig is built on. For an FCP30 face whose inner lips
 /// touch (lip.inner.lower less than kTouchingLips base below lip.inner.upper along the
 /// face's vertical, or above it), both are placed on their midpoint: the
@@ -60,8 +70,11 @@ Shape mesh_landmarks(const Shape& landmarks);
 /// triangulated as build_face_mesh does.
 Mesh build_point_mesh(const Shape& points, int image_width, int image_height);
 
-/// The mesh's vertices with the landmarks replaced by `landmarks` (anchors unchanged).
+/// The mesh's vertices with the landmarks replaced by `landmarks` (derived points and
+/// anchors unchanged).
 std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks);
+/// The same with the derived points replaced by `derived` (one per derived point).
+std::vector<Vec2> moved_vertices(const Mesh& mesh, const Shape& landmarks, const std::vector<Vec2>& derived);
 
 /// Signed area in screen space (positive = counter-clockwise as drawn, y down).
 double signed_area(Vec2 a, Vec2 b, Vec2 c);

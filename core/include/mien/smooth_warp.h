@@ -13,9 +13,11 @@
 //  - S is an ordinary (Euclidean) thin-plate spline through centres: the 30 FCPs;
 //    derived points along each eyelid (on the quadratic through the lid's corners and
 //    centre, moving with the same quadratic blend of their displacements), so each lid
-//    follows its own points; points on the chin and jaw below the mouth, which take a
-//    share of the lower lip's downward move (a jaw that drops carries the chin); and
-//    zero-move anchors on the support ellipse. S is smooth everywhere;
+//    follows its own points; the derived points of derived_points.h (chin and jaw,
+//    which take a share of the lower lip's drop, so a jaw that drops carries the chin;
+//    the nasolabial region, the nose wings and base, the cheeks), moved by the same rule
+//    as in the triangle mode; and zero-move anchors on the support ellipse. S is smooth
+//    everywhere;
 //  - the mouth slit is a CUT: a curve (the quadratic through the inner lip corners and
 //    the lower inner lip, or the middle of the inner lips when the mouth is closed)
 //    across which the field jumps. H is the double-layer potential of the slit with a
@@ -53,6 +55,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mien/derived_points.h"
 #include "mien/mesh.h"
 #include "mien/types.h"
 
@@ -76,11 +79,12 @@ struct FieldCentre {
   Vec2 neutral;                  ///< pixels
   SlitSide side = SlitSide::none;
   std::vector<CentreTerm> terms; ///< displacement = sum of weight * FCP displacement
-  /// Chin and jaw: displacement += jaw_share * max(0, displacement of FCP jaw_point
-  /// along the face's down direction) * down. -1 and 0 for every other centre.
-  int jaw_point = -1;
-  double jaw_share = 0.0;
-  const char* what = "";         ///< "fcp", "lid", "lip", "chin", "jaw", "anchor" (for tests, diagnostics)
+  /// A derived point (index into SmoothWarpRig::derived): its displacement is
+  /// derived_motion's instead of `terms`. -1 for every other centre.
+  int derived = -1;
+  /// "fcp", "lid", "anchor", or a derived point's kind ("chin", "jaw", "cheek", "nose",
+  /// "nasolabial"); for tests and diagnostics.
+  const char* what = "";
 };
 
 /// A quadratic curve in the neutral face frame: y = a + b x + c x^2 for x in
@@ -100,6 +104,7 @@ struct SmoothWarpRig {
   int width = 0, height = 0;      ///< image size, pixels
 
   std::vector<FieldCentre> centres;
+  std::vector<DerivedPoint> derived;  ///< place_derived_points of the neutral FCPs
   /// The FCPs whose moves make the opening (lip.inner.upper minus lip.inner.lower).
   int opening_upper = -1, opening_lower = -1;
 

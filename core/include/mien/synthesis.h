@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mien/derived_points.h"
 #include "mien/image.h"
 #include "mien/mesh.h"
 #include "mien/types.h"
@@ -68,9 +69,14 @@ struct FaceRig {
   int height = 0;
   SynthesisOptions options;
   Mesh mesh;               ///< the warp mesh, vertices at their neutral positions
-  /// The paper's mesh over the FCPs (build_face_mesh on `neutral`): the
-  /// triangle mode's warp mesh, and in every mode what synthesize_face keeps from
-  /// folding (fold_limit.h).
+  /// The chin, jaw, cheeks, nose and nasolabial points (derived_points.h) placed on the
+  /// neutral face: vertices of the triangle mode's mesh (right after the FCPs) and
+  /// centres of the smooth mode's field, moved by the FCPs in both. Empty for a shape
+  /// that is not FCP30.
+  std::vector<DerivedPoint> derived;
+  Vec2 down{0.0, 1.0};     ///< the neutral face's down direction (unit, pixels)
+  /// The paper's mesh over the FCPs alone (build_face_mesh on `neutral`, 90 triangles
+  /// for FCP30): what the smooth mode's synthesize_face keeps from folding (fold_limit.h).
   Mesh fcp_mesh;
   /// Smooth mode only: the field that moves the dense mesh with the FCPs.
   std::shared_ptr<const SmoothWarpRig> smooth;
@@ -83,13 +89,15 @@ FaceRig build_face_rig(const Shape& neutral, int width, int height, const Synthe
 /// One synthesized expression on a rig.
 struct SynthesizedFace {
   Shape points;                 ///< the synthesized FCPs, pixels
+  std::vector<Vec2> derived;    ///< rig.derived moved with them (move_derived_points), pixels
   std::vector<Vec2> moved;      ///< rig.mesh.vertices after the expression, pixels
   std::vector<int> foldovers;   ///< indices into rig.mesh.triangles that fold over
   double largest_move_px = 0;   ///< largest FCP move from the neutral, pixels
 };
 
 /// The model's expression for `emotion` on the rig's face (eqs. 5-8, then the mesh),
-/// its FCPs limited so that no triangle of rig.fcp_mesh folds (limit_folds).
+/// its FCPs limited so that no triangle of its mesh folds (limit_folds; the smooth mode:
+/// rig.fcp_mesh, then the dense mesh, by scaling the mouth's or the face's motion).
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion);
 
 /// The same for FCPs given directly (pixels, the rig's schema order), e.g. a real
