@@ -156,6 +156,8 @@ TEST_CASE("derived points: the triangle mode's mesh has them, and both modes mov
   REQUIRE(tri.derived.size() == 16);
   CHECK(tri.mesh.landmark_count == 30);
   CHECK(tri.mesh.derived_count == 16);
+  // 30 FCPs + 16 derived points + 12 ring and 8 border anchors, 8 on the hull: 2 * 66 - 8 - 2.
+  CHECK(tri.mesh.triangles.size() == 122);
   for (std::size_t k = 0; k < tri.derived.size(); ++k) CHECK(tri.mesh.vertices[30 + k] == tri.derived[k].neutral);
   // The paper's mesh over the FCPs is still the fold limiter's (90 triangles).
   CHECK(tri.fcp_mesh.derived_count == 0);
@@ -171,7 +173,7 @@ TEST_CASE("derived points: the triangle mode's mesh has them, and both modes mov
   for (const Triangle& t : tri.mesh.triangles)
     for (int v : t) ++used[static_cast<std::size_t>(v)];
   for (std::size_t k = 30; k < 46; ++k) CHECK(used[k] > 0);
-  for (const auto& [a, b] : Schema::fcp30().contour_edges()) CHECK(has_edge(a, b));
+  for (const std::pair<int, int>& e : Schema::fcp30().contour_edges()) CHECK(has_edge(e.first, e.second));
   // The model's surprise (the jaw drops): the triangle mode's chin vertex and the smooth
   // field's chin centre move by the same rule, and no triangle folds in either mode.
   const auto model = load_model(test::assets() / "models" / "additive.json");
