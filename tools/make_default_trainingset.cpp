@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -89,8 +90,8 @@ const std::vector<ActionUnit>& action_units() {
         {"eye.L.bottom", 0.06, 0.0}, {"eye.L.top", -0.03, 0.0}, {"lip.upper.L", 0.05, 0.0},
         {"lip.upper.mid", 0.04, 0.0}, {"lip.inner.upper", 0.04, 0.0}}},
       {10, "upper lip raiser",
-       {{"lip.upper.L", 0.18, 0.0}, {"lip.upper.mid", 0.14, 0.0}, {"lip.inner.upper", 0.10, 0.0},
-        {"lip.inner.L", 0.04, 0.0}, {"mouth.L.corner", 0.03, 0.0}}},
+       {{"lip.upper.L", 0.18, 0.0}, {"lip.upper.mid", 0.15, 0.0}, {"lip.inner.upper", 0.07, 0.0},
+        {"lip.inner.L", 0.07, 0.0}, {"mouth.L.corner", 0.04, 0.0}}},
       {15, "lip corner depressor",
        {{"mouth.L.corner", -0.15, -0.02}, {"lip.inner.L", -0.10, -0.01}, {"lip.lower.L", -0.03, 0.0}}},
       {17, "chin raiser",
@@ -115,29 +116,78 @@ const std::vector<ActionUnit>& action_units() {
 struct AuthoredEmotion {
   int index;  // in mien's emotion order
   std::vector<std::pair<int, double>> units;
-  const char* formula;
 };
+
+/// "fear = 1.3 AU1 + 0.5 AU2 + ...": the prototype as written in the notes.
+std::string formula(const AuthoredEmotion& e) {
+  std::string f = std::string(mien::kEmotionNames[static_cast<std::size_t>(e.index)]) + " =";
+  for (std::size_t k = 0; k < e.units.size(); ++k) {
+    char term[48];
+    const double w = e.units[k].second;
+    if (w == 1.0) std::snprintf(term, sizeof term, "%s AU%d", k ? " +" : "", e.units[k].first);
+    else std::snprintf(term, sizeof term, "%s %g AU%d", k ? " +" : "", w, e.units[k].first);
+    f += term;
+  }
+  return f;
+}
+
+/// Tuning loops only: MIEN_AUTHORED="angry=4:1.3,5:0.7;fear=..." replaces those emotions'
+/// units (the bundled set is made without it).
+std::vector<AuthoredEmotion> with_overrides(std::vector<AuthoredEmotion> all) {
+  const char* env = std::getenv("MIEN_AUTHORED");
+  if (!env) return all;
+  std::string spec = env;
+  std::size_t at = 0;
+  while (at < spec.size()) {
+    std::size_t end = spec.find(';', at);
+    if (end == std::string::npos) end = spec.size();
+    const std::string item = spec.substr(at, end - at);
+    at = end + 1;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) continue;
+    const int index = mien::emotion_index(item.substr(0, eq));
+    AuthoredEmotion e{index, {}};
+    std::size_t p = eq + 1;
+    while (p < item.size()) {
+      std::size_t q = item.find(',', p);
+      if (q == std::string::npos) q = item.size();
+      const std::string unit = item.substr(p, q - p);
+      const auto colon = unit.find(':');
+      e.units.push_back({std::stoi(unit.substr(0, colon)), std::stod(unit.substr(colon + 1))});
+      p = q + 1;
+    }
+    for (AuthoredEmotion& a : all)
+      if (a.index == index) a = e;
+  }
+  return all;
+}
 
 const std::vector<AuthoredEmotion>& authored_emotions() {
   // Ekman & Friesen's prototypes at their apex. Where two units pull one point in
   // opposite directions (AU1 up, AU4 down on the inner brow) the intensities keep the
   // expression's signature: sad's inner brows still rise and draw together (oblique
-  // brows), fear's brows rise, flatten and draw together. Angry and disgusted differ
-  // where Ekman & Friesen tell them apart: angry lowers the brows hard and presses
-  // the lips thin under narrowed, tense eyes (AU7: the lower lids up, the upper lids
-  // a little down under the lowered brows); disgusted raises the upper lip, lifts the lower
-  // lids (narrowing the eyes from below) and turns the corners down, with the brows
-  // only a little lower.
+  // brows); fear's brows rise at the inner ends and draw together (AU1 + AU4 with little
+  // AU2: the arched, evenly raised brow is surprise's, and the observer read fear with
+  // half of AU2 as surprise on 7 of 12 faces), over wide eyes, lips stretched and parted.
+  // Angry and disgusted differ where Ekman & Friesen tell them apart: angry lowers the
+  // brows hard (0.36 base at the inner ends) and presses the lips thin against a raised
+  // chin under narrowed, tense eyes (AU7: the lower lids up, the upper lids a little down
+  // under the lowered brows; a glare, AU5, read less angry to both recognisers)
+  // (AU23 + AU17); disgusted raises the upper lip as a block (AU10: the Cupid's bow,
+  // the centre and the inner lip line together, so it does not come to a point under
+  // the nose), wrinkles the nose and lifts the lower lids (AU9), the corners a little
+  // down, the brows only 0.18 lower. Intensities were set with the observer on the first
+  // 12 London subjects at 1, both recognisers (docs/evaluation.md section 7), and kept
+  // where the fold limiter leaves a typical face alone (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 1.3}, {4, 0.45}, {15, 1.3}, {17, 0.6}, {41, 1.2}},
-       "sad = 1.3 AU1 + 0.45 AU4 + 1.3 AU15 + 0.6 AU17 + 1.2 AU41"},
-      {2, {{4, 1.2}, {7, 1.6}, {17, 0.6}, {23, 1.2}}, "angry = 1.2 AU4 + 1.6 AU7 + 0.6 AU17 + 1.2 AU23"},
-      {3, {{1, 1.0}, {2, 0.4}, {4, 0.7}, {5, 1.2}, {7, 0.5}, {20, 1.4}, {26, 0.3}},
-       "fear = AU1 + 0.4 AU2 + 0.7 AU4 + 1.2 AU5 + 0.5 AU7 + 1.4 AU20 + 0.3 AU26"},
-      {4, {{1, 1.0}, {2, 1.0}, {5, 1.0}, {26, 1.0}}, "surprised = AU1 + AU2 + AU5 + AU26"},
-      {5, {{9, 1.2}, {10, 1.4}, {15, 1.0}, {17, 1.0}}, "disgusted = 1.2 AU9 + 1.4 AU10 + AU15 + AU17"},
+      {1, {{1, 1.5}, {4, 0.55}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
+      {2, {{4, 1.2}, {7, 1.6}, {17, 0.6}, {23, 1.2}}},
+      {3, {{1, 1.4}, {2, 0.2}, {4, 0.8}, {5, 1.3}, {7, 0.3}, {20, 1.2}, {26, 0.4}}},
+      {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.0}}},
+      {5, {{9, 1.4}, {10, 1.5}, {15, 0.6}, {17, 0.6}}},
   };
-  return e;
+  static const std::vector<AuthoredEmotion> used = with_overrides(e);
+  return used;
 }
 
 std::string mirror_name(const std::string& name) {
@@ -249,7 +299,7 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf,
                       "%s (Ekman & Friesen), apex AU motions in base units, degree %.1f scaled by the measured "
                       "smile degree curve c(%.1f) = %.4f",
-                      e.formula, degree, degree, curve);
+                      formula(e).c_str(), degree, degree, curve);
         d.note = buf;
         set.samples.push_back(std::move(d));
       }
@@ -291,6 +341,9 @@ int main(int argc, char** argv) {
     }
   } catch (const mien::Error& e) {
     std::fprintf(stderr, "make_default_trainingset: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {  // a malformed MIEN_AUTHORED (std::stoi, std::stod)
+    std::fprintf(stderr, "make_default_trainingset: MIEN_AUTHORED: %s\n", e.what());
     return 1;
   }
   return 0;
