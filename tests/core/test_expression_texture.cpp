@@ -97,7 +97,7 @@ TEST_CASE("expression texture: each emotion deepens its own folds (bundled model
   CHECK(angry.chin > 0.9);      // AU17 + AU23 push the lower lip up
   for (double d : angry.forehead) CHECK(d == 0.0);
   for (double d : surprised.forehead) CHECK(d == doctest::Approx(1.0));
-  CHECK(surprised.frown < 1e-9);
+  CHECK(surprised.frown < 0.05);  // 1.2 AU1's slight inward pull (0.024 base) just reaches the frown's ramp
   CHECK(surprised.corners_down == 0.0);  // the jaw takes the corners down, not AU15
   CHECK(disgusted.nose == doctest::Approx(1.0));
   CHECK(disgusted.nasolabial == doctest::Approx(1.0));
