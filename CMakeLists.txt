@@ -46,6 +46,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# libjpeg-turbo (Debian libjpeg62-turbo-dev): the scaled JPEG decode of a large photo's preview (image_preview.h).
+find_package(JPEG REQUIRED)
 
 # Where the executables find assets/ and shaders/ when run from the build tree.
 # At run time MIEN_ASSETS / MIEN_SHADERS override these.

@@ -1,5 +1,7 @@
 #include "gl/warp_renderer.h"
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -92,6 +94,15 @@ struct WarpRenderer::Impl {
   std::unique_ptr<ShaderProgram> show;
   std::unique_ptr<ShaderProgram> layer;  // the mouth interior over the warp
   GLuint source_texture = 0, target_texture = 0, layer_texture = 0;
+  // begin_source .. continue_source: the next source and target, allocated in steps
+  // (llvmpipe takes ~50 ms to allocate a 2000x2000 texture, and two would be 100).
+  GLuint pending_texture = 0, pending_target = 0;
+  int pending_width = 0, pending_height = 0, pending_channels = 0, pending_rows = 0;
+  bool pending = false, pending_target_ready = false;
+
+  /// The source texture now holds a w x h x c image: sizes the target (unless
+  /// `target_ready`: it has that size already) and attaches both.
+  void adopt_source(int w, int h, int c, bool target_ready);
   GLuint source_framebuffer = 0, target_framebuffer = 0;  // source: read side of the copy
   GLuint mesh_vao = 0, destination_buffer = 0, source_buffer = 0, index_buffer = 0;
   GLuint quad_vao = 0, quad_buffer = 0;
@@ -164,19 +175,42 @@ WarpRenderer::~WarpRenderer() {
   glDeleteFramebuffers(2, framebuffers);
   GLuint textures[3] = {m.source_texture, m.target_texture, m.layer_texture};
   glDeleteTextures(3, textures);
+  GLuint staging[2] = {m.pending_texture, m.pending_target};
+  glDeleteTextures(2, staging);  // zero names are ignored
 }
 
-void WarpRenderer::set_source(const Image& source) {
+namespace {
+
+void check_source(const Image& source) {
   MIEN_ASSERT(source.width > 0 && source.height > 0, "set_source: a non-empty image");
   MIEN_ASSERT(source.channels >= 1 && source.channels <= 4, "set_source: 1 to 4 channels");
   MIEN_ASSERT_EQ(source.pixels.size(), source.stride() * static_cast<std::size_t>(source.height),
                  "set_source: pixel buffer size");
-  Impl& m = *impl_;
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
   if (source.width > max_size || source.height > max_size)
     throw GlUnavailable("image " + std::to_string(source.width) + "x" + std::to_string(source.height) +
                         " exceeds this context's GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+}
+
+/// Rows of `source` [y0, y1) into the bound texture (tightly packed: a 3-channel row of
+/// odd width is not 4-byte aligned). Image row 0 goes to texture row 0, so texcoord
+/// t = source y / height.
+void upload_rows(const Image& source, int y0, int y1) {
+  GLint old_alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const PixelFormat in = source_format(source.channels);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, source.width, y1 - y0, in.format, GL_UNSIGNED_BYTE, source.row(y0));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
+}
+
+}  // namespace
+
+void WarpRenderer::set_source(const Image& source) {
+  check_source(source);
+  Impl& m = *impl_;
+  m.pending = false;  // a whole upload replaces a staged one
 
   // Rows are tightly packed: a 3-channel row of odd width is not 4-byte aligned.
   GLint old_alignment = 4;
@@ -188,16 +222,78 @@ void WarpRenderer::set_source(const Image& source) {
   glTexImage2D(GL_TEXTURE_2D, 0, in.internal, source.width, source.height, 0, in.format,
                GL_UNSIGNED_BYTE, source.pixels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, old_alignment);
+  m.adopt_source(source.width, source.height, source.channels, false);
+}
+
+void WarpRenderer::begin_source(const Image& source) {
+  check_source(source);
+  Impl& m = *impl_;
+  if (m.pending_texture == 0) glGenTextures(1, &m.pending_texture);
+  const PixelFormat in = source_format(source.channels);
+  glBindTexture(GL_TEXTURE_2D, m.pending_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, in.internal, source.width, source.height, 0, in.format, GL_UNSIGNED_BYTE, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl("allocating the next source texture");
+  m.pending_width = source.width;
+  m.pending_height = source.height;
+  m.pending_channels = source.channels;
+  m.pending_rows = 0;
+  m.pending = true;
+  m.pending_target_ready = false;
+}
+
+bool WarpRenderer::continue_source(const Image& source, double budget_ms) {
+  Impl& m = *impl_;
+  MIEN_ASSERT(m.pending, "continue_source: begin_source first");
+  MIEN_ASSERT(source.width == m.pending_width && source.height == m.pending_height && source.channels == m.pending_channels,
+              "continue_source: the image begin_source was given");
+  if (m.pending_rows < source.height) {
+    // Bands of about 256 KB (0.1 ms each here: uploading is cheap, allocating is not).
+    const int band = std::max(1, static_cast<int>((256u * 1024u) / source.stride()));
+    const auto start = std::chrono::steady_clock::now();
+    glBindTexture(GL_TEXTURE_2D, m.pending_texture);
+    do {
+      const int y1 = std::min(source.height, m.pending_rows + band);
+      upload_rows(source, m.pending_rows, y1);
+      m.pending_rows = y1;
+    } while (m.pending_rows < source.height &&
+             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() < budget_ms);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    check_gl("uploading the next source texture");
+    return false;
+  }
+  if (!m.pending_target_ready) {  // a call of its own: the allocation is most of a budget
+    if (m.pending_target == 0) glGenTextures(1, &m.pending_target);
+    const PixelFormat out = target_format(source.channels);
+    glBindTexture(GL_TEXTURE_2D, m.pending_target);
+    glTexImage2D(GL_TEXTURE_2D, 0, out.internal, source.width, source.height, 0, out.format, GL_UNSIGNED_BYTE, nullptr);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    check_gl("allocating the next warp target texture");
+    m.pending_target_ready = true;
+    return false;
+  }
+  // The old source and target become the next staging textures.
+  std::swap(m.source_texture, m.pending_texture);
+  std::swap(m.target_texture, m.pending_target);
+  m.pending = false;
+  m.pending_target_ready = false;
+  m.adopt_source(source.width, source.height, source.channels, true);
+  return true;
+}
+
+bool WarpRenderer::source_pending() const { return impl_->pending; }
+
+void WarpRenderer::Impl::adopt_source(int w, int h, int c, bool target_ready) {
+  Impl& m = *this;
   sampler_state(m.source_texture, GL_LINEAR);
   set_swizzle(m.source_texture, 4);  // raw: the warp writes the channels as they are
   check_gl("uploading the source image as a texture");
 
-  PixelFormat out = target_format(source.channels);
+  PixelFormat out = target_format(c);
   glBindTexture(GL_TEXTURE_2D, m.target_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, out.internal, source.width, source.height, 0, out.format,
-               GL_UNSIGNED_BYTE, nullptr);
+  if (!target_ready) glTexImage2D(GL_TEXTURE_2D, 0, out.internal, w, h, 0, out.format, GL_UNSIGNED_BYTE, nullptr);
   sampler_state(m.target_texture, GL_LINEAR);
-  set_swizzle(m.target_texture, source.channels);
+  set_swizzle(m.target_texture, c);
   glBindTexture(GL_TEXTURE_2D, 0);
   check_gl("allocating the warp target texture");
 
@@ -210,9 +306,9 @@ void WarpRenderer::set_source(const Image& source) {
   check_framebuffer("source image as a copy source");
   check_gl("attaching the warp framebuffers");
 
-  m.width = source.width;
-  m.height = source.height;
-  m.channels = source.channels;
+  m.width = w;
+  m.height = h;
+  m.channels = c;
   m.layer_width = m.layer_height = 0;  // a layer belongs to one image
 }
 

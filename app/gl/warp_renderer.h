@@ -54,6 +54,18 @@ class WarpRenderer {
   /// what the context supports or a GL call fails. Invalidates the last render.
   void set_source(const Image& source);
 
+  /// set_source in steps, for an image whose upload takes longer than a frame (llvmpipe
+  /// here: 100-240 ms for 1000x1000 and 2000x2000 on a loaded machine). begin_source
+  /// allocates a texture of `source`'s size; each continue_source then does one step:
+  /// uploads bands of rows for about `budget_ms` (at least one band), or, once all rows
+  /// are in, allocates the new target, or, last, makes them the source and target as
+  /// set_source would (true). Each step is one allocation at most. Until then the previous source
+  /// stays drawn and warped. `source` must be the same image (size, channels, pixels)
+  /// from begin to end; a begin_source while one is pending starts over.
+  void begin_source(const Image& source);
+  bool continue_source(const Image& source, double budget_ms);
+  bool source_pending() const;
+
   /// The mesh topology and its source-side vertices (pixels in the source image).
   /// Triangle indices must be < from.size() (asserted).
   void set_mesh(const std::vector<Vec2>& from, const std::vector<Triangle>& triangles);

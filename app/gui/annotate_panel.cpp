@@ -82,12 +82,24 @@ void AnnotatePanel::draw_side(App& app) {
     return;
   }
   ImGui::TextWrapped("%s", s.face.image_path.filename().string().c_str());
-  ImGui::TextDisabled("%dx%d, saves to %s", s.face.image.width, s.face.image.height,
+  ImGui::TextDisabled("%dx%d, saves to %s", s.face.width(), s.face.height(),
                       s.face.annotation_path.filename().string().c_str());
-  app.layout.text("face.size", std::to_string(s.face.image.width) + "x" + std::to_string(s.face.image.height));
-  if (!s.face.display.empty()) {  // photo_preview.h
-    ImGui::TextDisabled("shown from a %dx%d copy; points, saves and exports at full size", s.face.display.width,
-                        s.face.display.height);
+  app.layout.text("face.size", std::to_string(s.face.width()) + "x" + std::to_string(s.face.height()));
+  if (s.face.loading()) {  // app_jobs.cpp: the preview while the full photo decodes
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("a %dx%d preview (1/%d) while the photo loads; points are placed at full size",
+                       s.face.display.width, s.face.display.height, s.face.display_factor);
+    ImGui::PopStyleColor();
+    const JobStatus job = app.job.status();
+    if (!job.name.empty())
+      ImGui::ProgressBar(job.fraction < 0 ? 0.0f : static_cast<float>(job.fraction), ImVec2(-1, 0), job.message.c_str());
+    app.layout.text("face.loading", "1");
+    app.layout.text("face.display", std::to_string(s.face.display.width) + "x" + std::to_string(s.face.display.height));
+  } else if (!s.face.display.empty()) {  // photo_preview.h
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("shown from a %dx%d copy; points, saves and exports at full size", s.face.display.width,
+                       s.face.display.height);
+    ImGui::PopStyleColor();
     app.layout.text("face.display", std::to_string(s.face.display.width) + "x" + std::to_string(s.face.display.height));
   }
   ImGui::ProgressBar(static_cast<float>(s.edit.points.size()) / static_cast<float>(s.schema->size()), ImVec2(-1, 0),
@@ -197,7 +209,7 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   }
   draw_queue_strip(app);
   size.y -= queue_strip_height(app) > 0 ? queue_strip_height(app) + ImGui::GetStyle().ItemSpacing.y : 0.0f;
-  const bool hovered = image.place("##annotate", size, s.face.image.width, s.face.image.height);
+  const bool hovered = image.place("##annotate", size, s.face.width(), s.face.height());
   app.layout.view("annotate", image.view);
   const bool navigating = image.view.navigate(hovered);
   const ImGuiIO& io = ImGui::GetIO();
@@ -231,7 +243,7 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
     }
     if (dragging) {
       Vec2 p = image.view.to_image(io.MousePos) + drag_grab;
-      p = glm::clamp(p, Vec2(0, 0), Vec2(s.face.image.width, s.face.image.height));
+      p = glm::clamp(p, Vec2(0, 0), Vec2(s.face.width(), s.face.height()));
       points[static_cast<std::size_t>(press_point)] = p;
       app.points_changed();
     }
@@ -296,7 +308,8 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   try {
     app.live.ensure_source(app.warp_renderer(), s.face);
     image.compose([&](const gl::ViewTransform& t) {
-      app.warp_renderer().draw_source(app.live.texture_view(t), image.view.scale * static_cast<float>(app.live.display_factor()) < 1.0f);
+      if (app.live.can_draw_source(s.face))  // not while the photo's first texture goes up
+        app.warp_renderer().draw_source(app.live.texture_view(t), image.view.scale * static_cast<float>(app.live.display_factor()) < 1.0f);
       gl::OverlayScene scene;
       scene.points = points;
       scene.selected = s.annotate.selected;

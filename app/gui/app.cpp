@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include <imgui.h>
 
@@ -223,7 +224,7 @@ void App::on_close_requested() {
 }
 
 bool App::busy() const {
-  return job.running() || state.mix.playing || unsaved_prompt || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || frame_index_ < 5 || !screenshot_path_.empty();
+  return job.running() || state.mix.playing || unsaved_prompt || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || script_wait_frames_ > 0 || script_waits_for_job_ || frame_index_ < 5 || !screenshot_path_.empty();
 }
 
 void App::begin_frame(double t) {
@@ -301,7 +302,21 @@ void App::autosave_if_due() {
 void App::update_stats() {
   state.stats.last_frame_ms = (now - last_frame_time_) * 1000.0;
   last_frame_time_ = now;
-  if (frame_log_) frame_log_->add(frame_index_, state.stats.last_frame_ms, job.running(), job.status().fraction, now);
+  if (frame_log_) {
+    timespec cpu{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
+    const double window_cpu = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9 -
+                              job.workers_cpu_seconds();
+    FrameLog::Frame f;
+    f.index = frame_index_;
+    f.interval_ms = state.stats.last_frame_ms;
+    f.job_running = job.running();
+    f.fraction = job.status().fraction;
+    f.cpu_ms = last_window_cpu_ < 0 ? 0.0 : std::max(0.0, (window_cpu - last_window_cpu_) * 1000.0);
+    f.photo = !state.face.has_image() ? 0 : (state.face.loading() ? 1 : 2);
+    last_window_cpu_ = window_cpu;
+    frame_log_->add(f, now);
+  }
 }
 
 void App::note_frame_cost(double ms) {
@@ -333,7 +348,7 @@ void App::note_frame_cost(double ms) {
       std::printf("stats: %d warped frames; frame cost avg %.2f ms max %.2f ms; interval avg %.2f ms max %.2f ms; "
                   "model+warp avg %.2f ms (image %dx%d)\n",
                   st.frames_in_window, st.avg_cost_ms, st.max_cost_ms, st.avg_ms, st.max_ms, st.warp_ms,
-                  state.face.image.width, state.face.image.height);
+                  state.face.width(), state.face.height());
       std::fflush(stdout);
     }
   }

@@ -102,6 +102,12 @@ class App {
   /// The command line's files: a folder, or several photos, become a queue (app_queue.cpp).
   void open_startup_files(const std::vector<std::string>& files);
   void open_face(LoadedFace loaded);
+  /// A large photo's pixels, landing under its preview (app_jobs.cpp): the open face's
+  /// points, undo and view are kept; the renderer swaps the preview for `display`.
+  void photo_arrived(Image image, Image display, int display_factor);
+  /// Closes the open face when it is a preview whose photo will not arrive (its load
+  /// was cancelled or failed).
+  void close_loading_face();
   /// Ctrl+S: what the current view edits and nothing else (Annotate, Mix, Teach: the
   /// open face's annotation; Train: the training set).
   void save_current_view();
@@ -179,6 +185,8 @@ class App {
   std::unique_ptr<QueueThumbnails> thumbnails;  ///< the queue strip's (queue_panel.h); made when first drawn
   bool ffmpeg_available = false;
   double now = 0.0;  ///< the clock at the start of this frame (seconds)
+  /// Set when a queue face starts from Auto-place while it is a preview (app_queue.cpp).
+  bool auto_place_when_loaded = false;
   /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
   bool unsaved_prompt = false;
 
@@ -206,6 +214,7 @@ class App {
   std::string screenshot_path_;
   bool exit_now_ = false;
   double last_frame_time_ = 0.0;
+  double last_window_cpu_ = -1.0;  ///< the frame log's CPU clock at the last frame (seconds; -1 none yet)
   std::unique_ptr<FrameLog> frame_log_;
 };
 

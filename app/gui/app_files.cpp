@@ -44,6 +44,29 @@ void App::open_face(LoadedFace loaded) {
   state.messages.info("opened " + state.face.image_path.filename().string());
 }
 
+void App::photo_arrived(Image image, Image display, int display_factor) {
+  FaceDocument& f = state.face;
+  f.image = std::move(image);
+  f.display = std::move(display);
+  f.display_factor = f.display.empty() ? 1 : display_factor;
+  f.loading_width = f.loading_height = 0;
+  f.image_revision = next_image_revision();  // the renderer uploads the display copy in place of the preview
+  state.messages.info("loaded " + f.image_path.filename().string() + " (" + std::to_string(f.image.width) + "x" +
+                      std::to_string(f.image.height) + ")");
+}
+
+void App::close_loading_face() {
+  if (!state.face.loading()) return;
+  // Points placed on the preview are in the face's edit journal: opening the photo
+  // again offers them.
+  state.face = FaceDocument{};
+  state.edit.points.clear();
+  state.annotate = {};
+  state.journal.reset();
+  state.last_autosaved_points.clear();
+  state.undo.clear();
+}
+
 void App::open_path(const fs::path& path) {
   try {
     switch (classify_file(path)) {
@@ -351,7 +374,7 @@ void App::add_expressive_photo(int subject, const fs::path& photo) {
 void App::import_points_file(const fs::path& p) {
   try {
     Shape pts = import_points(p, *state.schema);
-    check_points_fit(pts, state.face.image, p.string());
+    check_points_fit(pts, state.face.width(), state.face.height(), p.string());
     record("import " + p.filename().string());
     state.edit.points = std::move(pts);
     points_changed();
@@ -382,7 +405,7 @@ void App::restore_autosave() {
       if (replay->points.size() > state.schema->size())
         throw FileError(offer.string(), "holds " + std::to_string(replay->points.size()) + " points; the " +
                                             state.schema->name() + " schema has " + std::to_string(state.schema->size()));
-      check_points_fit(replay->points, state.face.image, offer.string());
+      check_points_fit(replay->points, state.face.width(), state.face.height(), offer.string());
       pts = replay->points;
       state.journal = EditJournal::resume(offer, *replay);
       state.last_autosaved_points = pts;

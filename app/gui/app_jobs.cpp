@@ -2,6 +2,8 @@
 // drawing: opening a large photo, Auto-place, training. The worker gets copies of what
 // it needs and never touches the app's state; the apply, run on the UI thread by
 // poll_jobs(), records the undo step and changes the state in one go.
+#include <algorithm>
+#include <cstdio>
 #include <system_error>
 
 #include "detect/face_placement.h"
@@ -9,6 +11,8 @@
 #include "gui/app.h"
 #include "gui/photo_preview.h"
 #include "mien/error.h"
+#include "mien/image_preview.h"
+#include "mien/paths.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -16,14 +20,20 @@ namespace fs = std::filesystem;
 void App::poll_jobs() {
   const std::optional<JobOutcome> out = job.poll();
   if (!out) return;
+  if (auto_place_when_loaded && !state.face.loading()) {
+    auto_place_when_loaded = false;
+    if (out->kind == JobOutcome::Kind::done && state.face.has_image() && state.edit.points.empty()) auto_place_in_background();
+  }
   switch (out->kind) {
     case JobOutcome::Kind::done:
       // The apply has said what it did; the status bar shows no stale progress.
       break;
     case JobOutcome::Kind::cancelled:
+      if (out->name.rfind("Open ", 0) == 0) close_loading_face();  // its preview goes too
       state.messages.info(out->name + ": cancelled");
       break;
     case JobOutcome::Kind::failed:
+      if (out->name.rfind("Open ", 0) == 0) close_loading_face();
       if (out->name.rfind("Train ", 0) == 0) train_panel.last_error = out->error;  // the panel shows it too
       state.messages.error(out->name + ": " + out->error);
       break;
@@ -32,20 +42,72 @@ void App::poll_jobs() {
 
 void App::open_photo_in_background(const fs::path& photo, std::function<void()> then) {
   const Schema* schema = state.schema;
-  const bool started = job.start("Open " + photo.filename().string(), [this, photo, schema, then](JobControl& c) -> JobApply {
-    c.progress(-1, "decoding " + photo.filename().string());
-    auto loaded = std::make_shared<LoadedFace>(load_face_from_photo(photo, *schema));
-    if (c.cancelled()) return {};
-    c.progress(0.8, "making the display copy");
-    Image display = reduced_copy(loaded->doc.image);
-    if (!display.empty()) {
-      loaded->doc.display_factor = loaded->doc.image.width / display.width;
-      loaded->doc.display = std::move(display);
+  // `then` runs once the face is open: when the preview lands (the user works on it from
+  // then on), or with the photo when there is no preview.
+  auto pending_then = std::make_shared<std::function<void()>>(std::move(then));
+  auto preview_shown = std::make_shared<bool>(false);
+  const bool started = job.start("Open " + photo.filename().string(), [this, photo, schema, pending_then, preview_shown](JobControl& c) -> JobApply {
+    const std::string name = photo.filename().string();
+    c.progress(0.0, "reading " + name);
+    const std::string bytes = read_file(photo);
+    const ImageInfo info = read_image_info(bytes, photo.string());
+    // The annotation first (checked against the header's size): the preview opens with it.
+    auto loaded = std::make_shared<LoadedFace>(load_photo_annotation(photo, *schema, info.width, info.height));
+    const bool large = std::max(info.width, info.height) > kDisplayMaxSide;
+    if (large && info.format == ImageFormat::jpeg && !c.cancelled()) {
+      // A JPEG decoded at 1/8 (libjpeg-turbo's DCT scaling): a quarter second for 64
+      // megapixels, shown at once; the full decode replaces it. Pixel x of the preview
+      // covers photo pixels [d x, d x + d), so the view, the points and the warp keep
+      // working in the photo's pixels and nothing moves when the photo arrives.
+      const int d = preview_denominator(info.width, info.height, kPreviewMaxSide);
+      c.progress(0.0, "preview of " + name);
+      try {
+        auto preview = std::make_shared<LoadedFace>(*loaded);
+        preview->doc.display = decode_jpeg_scaled(bytes, photo.string(), d);
+        preview->doc.display_factor = d;
+        preview->doc.loading_width = info.width;
+        preview->doc.loading_height = info.height;
+        c.post([this, preview, pending_then, preview_shown] {
+          open_face(std::move(*preview));
+          *preview_shown = true;
+          if (*pending_then) (*pending_then)();
+          *pending_then = {};
+        });
+      } catch (const Error&) {
+        // No preview (a CMYK JPEG, a damaged scan): the full decode says what is wrong.
+      }
     }
-    c.progress(1.0, "opening");
-    return [this, loaded, then] {
+    // The full decode, the one every other path uses (stb_image, the same pixels as
+    // `mien` on the command line). Progress: the part of the file read, which for a
+    // JPEG is the part decoded.
+    const double mb = static_cast<double>(bytes.size()) / 1e6;
+    const bool png = info.format == ImageFormat::png;
+    auto image = std::make_shared<Image>(decode_image(bytes, photo.string(), 0, [&](double f) {
+      char text[160];
+      if (png)  // read whole, then inflated: the fraction says nothing about the rest
+        std::snprintf(text, sizeof text, "decoding %s (PNG %dx%d, %.1f MB: no progress until it is decoded)", name.c_str(),
+                      info.width, info.height, mb);
+      else
+        std::snprintf(text, sizeof text, "decoding %s: %.1f of %.1f MB", name.c_str(), f * mb, mb);
+      c.progress(png ? -1.0 : 0.9 * f, text);
+      return !c.cancelled();
+    }));
+    if (c.cancelled()) return {};
+    c.progress(0.9, "making the display copy of " + name);
+    auto display = std::make_shared<Image>(reduced_copy(*image));
+    c.progress(1.0, "opening " + name);
+    return [this, loaded, image, display, pending_then, preview_shown] {
+      const int factor = display->empty() ? 1 : image->width / display->width;
+      if (state.face.loading() && state.face.image_path == loaded->doc.image_path) {
+        photo_arrived(std::move(*image), std::move(*display), factor);  // under the preview: points and view stay
+        return;
+      }
+      if (*preview_shown) return;  // another face was opened over the preview: that one stays
+      loaded->doc.image = std::move(*image);
+      loaded->doc.display = std::move(*display);
+      loaded->doc.display_factor = factor;
       open_face(std::move(*loaded));
-      if (then) then();
+      if (*pending_then) (*pending_then)();
     };
   });
   if (!started) state.messages.error("open " + photo.filename().string() + ": wait for \"" + job.status().name + "\"");

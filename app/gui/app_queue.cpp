@@ -98,12 +98,15 @@ void App::start_new_face() {
   if (!state.face.has_image() || !state.edit.points.empty()) return;
   if (state.queue_start == QueueStart::previous_face && state.previous_face_points.size() == state.schema->size()) {
     Shape pts = state.previous_face_points;
-    for (Vec2& p : pts) p = glm::clamp(p, Vec2(0, 0), Vec2(state.face.image.width, state.face.image.height));
+    for (Vec2& p : pts) p = glm::clamp(p, Vec2(0, 0), Vec2(state.face.width(), state.face.height()));
     record("start from the previous face's points");
     state.edit.points = std::move(pts);
     points_changed();
   } else if (state.queue_start == QueueStart::auto_place && detect::detection_available()) {
-    auto_place_in_background();
+    // On a large photo's preview the load is still the running job: Auto-place (on the
+    // display copy) starts when the photo has arrived (poll_jobs).
+    if (state.face.loading()) auto_place_when_loaded = true;
+    else auto_place_in_background();
   }
 }
 

@@ -50,11 +50,20 @@ struct FaceDocument {
   Image display;
   int display_factor = 1;
   const Image& shown() const { return display.empty() ? image : display; }
+  /// While a very large photo loads (app_jobs.cpp): its size from the header. `image` is
+  /// still empty and `display` holds the quick preview (a JPEG decoded at 1/8), so the
+  /// face is open, drawn and annotated in the photo's pixels before its pixels arrive.
+  int loading_width = 0, loading_height = 0;
+  bool loading() const { return image.empty() && loading_width > 0; }
+  /// The photo's size in pixels (known from the header while it loads).
+  int width() const { return loading() ? loading_width : image.width; }
+  int height() const { return loading() ? loading_height : image.height; }
   /// When the face is a training-set photo: which one (subject index, entry index;
   /// entry -1 = the subject's neutral). Edits are mirrored into the set.
   int training_subject = -1;
   int training_entry = -1;
-  bool has_image() const { return !image.empty(); }
+  /// A face is open (its full pixels, or its preview while they load).
+  bool has_image() const { return !image.empty() || loading(); }
   bool linked_to_training() const { return training_subject >= 0; }
 };
 

@@ -1,8 +1,10 @@
 #include "gui/background_job.h"
 
 #include <algorithm>
+#include <ctime>
 #include <exception>
 
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -42,6 +44,7 @@ bool BackgroundJob::start(std::string name, Work work) {
   finished_ = false;
   result_ = {};
   error_.clear();
+  worker_cpu_at_end_ = 0.0;
   worker_ = std::thread([this, work = std::move(work), control = control_.get()] {
     lower_this_thread_priority();
     try {
@@ -52,7 +55,10 @@ bool BackgroundJob::start(std::string name, Work work) {
     } catch (...) {
       error_ = "failed (unknown error)";
     }
-    finished_ = true;  // publishes result_ and error_ (sequentially consistent store)
+    timespec cpu{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+    worker_cpu_at_end_ = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9;
+    finished_ = true;  // publishes result_, error_ and the CPU time (sequentially consistent store)
   });
   return true;
 }
@@ -78,24 +84,28 @@ std::optional<JobOutcome> BackgroundJob::poll() {
   run_posted();
   if (!finished_) return std::nullopt;
   worker_.join();
+  ended_workers_cpu_ += worker_cpu_at_end_;
   run_posted();  // what was posted between the last poll and the end
   JobOutcome out;
   out.name = name_;
-  if (!error_.empty()) {
+  // The job is over before its apply runs, so the apply may start the next job (a
+  // queue's face that arrives and is auto-placed).
+  JobApply apply = std::move(result_);
+  result_ = {};
+  active_ = false;
+  if (control_->cancelled()) {
+    out.kind = JobOutcome::Kind::cancelled;  // also when the worker stopped by throwing (a decode cut short)
+  } else if (!error_.empty()) {
     out.kind = JobOutcome::Kind::failed;
     out.error = error_;
-  } else if (control_->cancelled()) {
-    out.kind = JobOutcome::Kind::cancelled;
   } else {
     try {
-      if (result_) result_();
+      if (apply) apply();
     } catch (const std::exception& e) {
       out.kind = JobOutcome::Kind::failed;
       out.error = e.what();
     }
   }
-  result_ = {};
-  active_ = false;
   out.seconds = std::chrono::duration<double>(Clock::now() - started_).count();
   return out;
 }
@@ -106,6 +116,23 @@ std::optional<JobOutcome> BackgroundJob::wait() {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return std::nullopt;
+}
+
+double BackgroundJob::workers_cpu_seconds() const {
+  double current = 0.0;
+  if (worker_.joinable()) {
+    if (finished_) {
+      current = worker_cpu_at_end_;
+    } else {
+      clockid_t clock{};
+      timespec cpu{};
+      // Fails only in the instant the worker ends (before finished_): counted next frame.
+      if (pthread_getcpuclockid(const_cast<std::thread&>(worker_).native_handle(), &clock) == 0 &&
+          clock_gettime(clock, &cpu) == 0)
+        current = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9;
+    }
+  }
+  return ended_workers_cpu_ + current;
 }
 
 JobStatus BackgroundJob::status() const {

@@ -64,7 +64,8 @@ void lower_this_thread_priority();
 class BackgroundJob {
  public:
   /// The work: runs on a worker thread, returns the apply for the UI thread (may be empty).
-  /// An exception fails the job with its message; after Cancel the returned apply is dropped.
+  /// An exception fails the job with its message; after Cancel the returned apply is dropped
+  /// and an exception is the cancel taking effect (the job ends as cancelled).
   using Work = std::function<JobApply(JobControl&)>;
 
   BackgroundJob() = default;
@@ -84,6 +85,9 @@ class BackgroundJob {
   /// Waits (blocking) for the running job and applies it: for headless tests and scripts.
   std::optional<JobOutcome> wait();
   JobStatus status() const;
+  /// The CPU seconds all job workers have used so far (the running one included): the
+  /// frame log subtracts it from the process's CPU time to get what the window cost.
+  double workers_cpu_seconds() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -95,6 +99,8 @@ class BackgroundJob {
   std::unique_ptr<JobControl> control_;
   std::thread worker_;
   std::atomic<bool> finished_{false};
+  std::atomic<double> worker_cpu_at_end_{0.0};  ///< the running worker's CPU seconds, set as it ends
+  double ended_workers_cpu_ = 0.0;                 ///< of the workers joined so far
   JobApply result_;
   std::string error_;
 };

@@ -99,10 +99,16 @@ bool is_bundled(const fs::path& path) {
 }
 
 LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) {
+  Image image = load_image(absolute_normal(photo_in));
+  LoadedFace out = load_photo_annotation(photo_in, schema, image.width, image.height);
+  out.doc.image = std::move(image);
+  return out;
+}
+
+LoadedFace load_photo_annotation(const fs::path& photo_in, const Schema& schema, int width, int height) {
   LoadedFace out;
   const fs::path photo = absolute_normal(photo_in);
   out.doc.image_path = photo;
-  out.doc.image = load_image(photo);
   // In a read-only folder the annotation is kept in the state folder; one found there
   // is the newer work, one beside the photo is read when there is none.
   const fs::path beside = annotation_path_for(photo);
@@ -112,7 +118,7 @@ LoadedFace load_face_from_photo(const fs::path& photo_in, const Schema& schema) 
   if (fs::exists(read_from, ec)) {
     Annotation a = read_annotation(read_from, schema);
     check_point_count(a.points, schema, read_from);
-    check_points_fit(a.points, out.doc.image, read_from.string());
+    check_points_fit(a.points, width, height, read_from.string());
     out.points = a.points;
   }
   out.doc.saved_points = out.points;

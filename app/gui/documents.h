@@ -34,6 +34,9 @@ struct LoadedFace {
 
 /// A photo, with its annotation when one exists beside it.
 LoadedFace load_face_from_photo(const std::filesystem::path& photo, const Schema& schema);
+/// load_face_from_photo without decoding the photo (its size from the header): the
+/// annotation and unsaved work, points checked against width x height. doc.image empty.
+LoadedFace load_photo_annotation(const std::filesystem::path& photo, const Schema& schema, int width, int height);
 /// A mien annotation (.json) and the photo it names.
 LoadedFace load_face_from_annotation(const std::filesystem::path& annotation, const Schema& schema);
 

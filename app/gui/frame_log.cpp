@@ -5,15 +5,16 @@
 namespace mien::gui {
 
 FrameLog::FrameLog(const std::string& path) : path_(path) {
-  if (!path_.empty()) std::ofstream(path_, std::ios::trunc) << "# frame interval_ms job fraction\n";
+  if (!path_.empty()) std::ofstream(path_, std::ios::trunc) << "# frame interval_ms job fraction cpu_ms photo\n";
 }
 
 FrameLog::~FrameLog() { flush(); }
 
-void FrameLog::add(int frame, double interval_ms, bool job_running, double fraction, double now) {
+void FrameLog::add(const Frame& f, double now) {
   if (path_.empty()) return;
-  char line[96];
-  std::snprintf(line, sizeof line, "%d %.2f %d %.3f\n", frame, interval_ms, job_running ? 1 : 0, fraction);
+  char line[128];
+  std::snprintf(line, sizeof line, "%d %.2f %d %.3f %.2f %d\n", f.index, f.interval_ms, f.job_running ? 1 : 0, f.fraction,
+                f.cpu_ms, f.photo);
   pending_ += line;
   if (now - last_flush_ > 0.5) {  // a few writes a second, never one per frame
     last_flush_ = now;

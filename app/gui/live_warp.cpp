@@ -9,12 +9,39 @@ namespace mien::gui {
 
 void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face) {
   if (image_revision_ == face.image_revision || !face.has_image()) return;
+  const Image& shown = face.shown();
+  const int factor = face.display.empty() ? 1 : face.display_factor;
+  if (shown.width * shown.height <= kWholeUploadPixels) {
+    staging_revision_ = -1;
+    image_revision_ = -1;
+    renderer.set_source(shown);
+    adopt(face, factor);
+    return;
+  }
+  // A big texture goes up in bands across frames (llvmpipe takes 100-240 ms for a
+  // megapixel or four): the frame stays short, and until the last band the renderer
+  // keeps the previous texture, which is still drawn when it is this photo's preview.
+  if (staging_revision_ != face.image_revision || !renderer.source_pending()) {
+    renderer.begin_source(shown);
+    staging_revision_ = face.image_revision;
+  }
+  if (renderer.continue_source(shown, kUploadBudgetMs)) {
+    staging_revision_ = -1;
+    adopt(face, factor);
+  }
+}
+
+void LiveWarp::adopt(const FaceDocument& face, int factor) {
   mesh_valid_ = false;
   valid_ = false;
-  image_revision_ = -1;
-  renderer.set_source(face.shown());
   image_revision_ = face.image_revision;
-  factor_ = face.shown().width == face.image.width ? 1 : face.display_factor;
+  source_path_ = face.image_path;
+  factor_ = factor;
+}
+
+bool LiveWarp::can_draw_source(const FaceDocument& face) const {
+  // The texture of this photo, or of its preview while the photo's texture goes up.
+  return face.has_image() && image_revision_ >= 0 && (image_revision_ == face.image_revision || source_path_ == face.image_path);
 }
 
 bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, const Shape& neutral,
@@ -40,6 +67,11 @@ bool LiveWarp::update(gl::WarpRenderer& renderer, const FaceDocument& face, cons
     ensure_source(renderer, face);
   } catch (const std::exception& e) {
     problem_ = e.what();
+    return false;
+  }
+  if (!can_draw_source(face)) {
+    problem_ = "loading the photo";
+    valid_ = false;
     return false;
   }
   const bool new_mesh = !mesh_valid_ || neutral != mesh_neutral_;

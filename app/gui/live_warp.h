@@ -24,9 +24,18 @@ class LiveWarp {
               const ModelSlot& model, const EmotionVector& emotion, bool finish);
 
   /// Uploads the face's photo when it changed since the last call (gl::GlUnavailable or
-  /// gl::GlFailure on failure: the only call here that throws).
+  /// gl::GlFailure on failure: the only call here that throws). Above kWholeUploadPixels
+  /// it goes up in bands, about kUploadBudgetMs a frame, over several calls.
   void ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face);
   bool has_source(const FaceDocument& face) const { return face.has_image() && image_revision_ == face.image_revision; }
+  /// The renderer's texture may be drawn for `face`: its own, or its preview's while
+  /// the photo's texture is still going up (display_factor() and texture_view() then
+  /// describe the preview, so the photo is drawn in the same place).
+  bool can_draw_source(const FaceDocument& face) const;
+
+  /// Sources up to this many pixels are uploaded in one call (a 675x675 London photo).
+  static constexpr int kWholeUploadPixels = 700 * 700;
+  static constexpr double kUploadBudgetMs = 12.0;
 
   /// The warp mode of the next update; a change rebuilds the rig (and the GL mesh).
   void set_warp_mode(WarpMode mode) {
@@ -41,7 +50,12 @@ class LiveWarp {
   }
 
   /// Forces a rebuild on the next update (e.g. a new GL renderer).
-  void invalidate() { valid_ = false; image_revision_ = -1; }
+  void invalidate() {
+    valid_ = false;
+    image_revision_ = -1;
+    staging_revision_ = -1;
+    source_path_.clear();
+  }
 
   /// In the photo's pixels (also when a large photo is warped in its display copy).
   const Shape& synthesized() const { return synthesized_; }
@@ -62,7 +76,10 @@ class LiveWarp {
   bool warped_this_frame() const { return warped_this_frame_; }
 
  private:
+  void adopt(const FaceDocument& face, int factor);
   int image_revision_ = -1;
+  int staging_revision_ = -1;            ///< the revision whose texture is going up in bands
+  std::filesystem::path source_path_;    ///< the photo the renderer's texture shows
   int factor_ = 1;
   Mesh mesh_;
   Shape synthesized_;

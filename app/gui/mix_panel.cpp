@@ -119,7 +119,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
   app.live.set_warp_mode(s.mix.warp);
   app.live.set_expression_texture(s.mix.expression_texture);
   const bool ok = app.live.update(app.warp_renderer(), face, points, s.model, emotion, s.options.stats);
-  const int w = face.image.width, h = face.image.height;
+  const int w = face.width(), h = face.height();
   app.layout.text("mix.face", face.image_path.filename().string());
   if (ok) {  // the synthesized FCPs, "x,y x,y ...", for the GUI tests to compare with the CLI's
     std::string text;
@@ -154,7 +154,8 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       app.live.ensure_source(app.warp_renderer(), face);
       neutral.compose([&](const gl::ViewTransform& t) {
-        app.warp_renderer().draw_source(app.live.texture_view(t), neutral.view.scale < 1.0f);
+        if (app.live.can_draw_source(face))  // not while the photo's first texture goes up
+          app.warp_renderer().draw_source(app.live.texture_view(t), neutral.view.scale < 1.0f);
         gl::OverlayScene scene;
         scene.points = points;
         gl::OverlayOptions o = options;
@@ -182,7 +183,7 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     try {
       synthesized.compose([&](const gl::ViewTransform& t) {
         if (!ok) {
-          if (app.live.has_source(face))
+          if (app.live.can_draw_source(face))
             app.warp_renderer().draw_source(app.live.texture_view(t), synthesized.view.scale < 1.0f);
           return;
         }

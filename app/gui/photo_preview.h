@@ -13,6 +13,10 @@ namespace mien::gui {
 /// Photos whose longer side is above this are shown from a reduced copy.
 inline constexpr int kDisplayMaxSide = 2048;
 
+/// While a large JPEG loads, it is shown decoded at 1/2, 1/4 or 1/8, the first whose
+/// longer side is at most this (mien/image_preview.h): 1000x1000 for 8000x8000.
+inline constexpr int kPreviewMaxSide = 1024;
+
 /// Photo files this big (bytes) are opened on a worker thread: a JPEG of 1 MB is
 /// typically 10+ megapixels, a second or more to decode here.
 inline constexpr unsigned long long kLargePhotoBytes = 1'000'000;

@@ -1,4 +1,5 @@
 #include "mien/image.h"
+#include "mien/image_preview.h"
 
 #include <algorithm>
 #include <array>
@@ -133,8 +134,16 @@ Image load_image(const std::filesystem::path& path, int channels) {
   return decode_image(read_file(path), path.string(), channels);
 }
 
-Image decode_image(const std::string& bytes, const std::string& where, int channels) {
-  MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
+namespace {
+
+struct HeaderChecked {
+  bool png = false;
+  int width = 0, height = 0, channels = 0;
+};
+
+/// Everything decode_image checks before it decodes (the header, the size limit, a cut
+/// JPEG, PNG checksums): FileError naming `where` for the first problem.
+HeaderChecked check_before_decoding(const std::string& bytes, const std::string& where, bool whole_file) {
   if (bytes.empty()) throw FileError(where, "file is empty");
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw FileError(where, "file is too large");
@@ -148,25 +157,105 @@ Image decode_image(const std::string& bytes, const std::string& where, int chann
                                     (pw > static_cast<std::uint32_t>(kMaxImageSide) ||
                                      ph > static_cast<std::uint32_t>(kMaxImageSide)))
     throw FileError(where, size_problem(pw, ph));
-  int w = 0, h = 0, file_channels = 0;
-  if (!stbi_info_from_memory(data, size, &w, &h, &file_channels))
+  HeaderChecked h;
+  h.png = png;
+  if (!stbi_info_from_memory(data, size, &h.width, &h.height, &h.channels))
     throw FileError(where, "unreadable image header (" + stb_reason() + ")");
-  if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
-    throw FileError(where, size_problem(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h)));
+  if (h.width <= 0 || h.height <= 0 || h.width > kMaxImageSide || h.height > kMaxImageSide)
+    throw FileError(where, size_problem(static_cast<std::uint64_t>(h.width), static_cast<std::uint64_t>(h.height)));
+  if (!whole_file) return h;
   if (jpeg && !jpeg_is_complete(bytes)) throw FileError(where, "truncated JPEG (no end-of-image marker)");
   if (png)
     if (const std::string problem = png_chunk_problem(bytes); !problem.empty()) throw FileError(where, problem);
+  return h;
+}
 
-  int got_w = 0, got_h = 0, got_channels = 0;
-  stbi_uc* decoded = stbi_load_from_memory(data, size, &got_w, &got_h, &got_channels, channels);
+Image take_decoded(stbi_uc* decoded, int w, int h, int got_channels, int channels, const std::string& where) {
   if (!decoded) throw FileError(where, "corrupt or truncated image (" + stb_reason() + ")");
   Image image;
-  image.width = got_w;
-  image.height = got_h;
+  image.width = w;
+  image.height = h;
   image.channels = channels == 0 ? got_channels : channels;
-  image.pixels.assign(decoded, decoded + image.stride() * static_cast<std::size_t>(got_h));
+  image.pixels.assign(decoded, decoded + image.stride() * static_cast<std::size_t>(h));
   stbi_image_free(decoded);
   return image;
+}
+
+/// stb_image's reader over bytes in memory that reports how far it has read.
+struct ProgressReader {
+  const std::string* bytes = nullptr;
+  std::size_t at = 0;
+  std::size_t next_report = 0;
+  std::size_t report_every = 1;
+  const DecodeProgress* progress = nullptr;
+  bool stopped = false;
+
+  static int read(void* user, char* data, int size) {
+    auto& r = *static_cast<ProgressReader*>(user);
+    if (r.stopped) return 0;
+    const std::size_t n = std::min(static_cast<std::size_t>(std::max(size, 0)), r.bytes->size() - r.at);
+    std::memcpy(data, r.bytes->data() + r.at, n);
+    r.at += n;
+    if (r.at >= r.next_report) {
+      r.next_report = r.at + r.report_every;
+      if (!(*r.progress)(static_cast<double>(r.at) / static_cast<double>(r.bytes->size()))) r.stopped = true;
+    }
+    return static_cast<int>(n);
+  }
+  static void skip(void* user, int n) {
+    auto& r = *static_cast<ProgressReader*>(user);
+    if (n < 0) r.at -= std::min(r.at, static_cast<std::size_t>(-static_cast<long long>(n)));  // stb's "unget"
+    else r.at = std::min(r.bytes->size(), r.at + static_cast<std::size_t>(n));
+  }
+  static int eof(void* user) {
+    const auto& r = *static_cast<ProgressReader*>(user);
+    return r.stopped || r.at >= r.bytes->size() ? 1 : 0;
+  }
+};
+
+}  // namespace
+
+Image decode_image(const std::string& bytes, const std::string& where, int channels) {
+  MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
+  check_before_decoding(bytes, where, true);
+  int got_w = 0, got_h = 0, got_channels = 0;
+  stbi_uc* decoded = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()),
+                                           &got_w, &got_h, &got_channels, channels);
+  return take_decoded(decoded, got_w, got_h, got_channels, channels, where);
+}
+
+Image decode_image(const std::string& bytes, const std::string& where, int channels, const DecodeProgress& progress) {
+  MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
+  if (!progress) return decode_image(bytes, where, channels);
+  check_before_decoding(bytes, where, true);
+  // The same decoder as decode_image, fed through callbacks: the same pixels, and a
+  // report every 1/64 of the file read.
+  ProgressReader reader;
+  reader.bytes = &bytes;
+  reader.report_every = std::max<std::size_t>(1, bytes.size() / 64);
+  reader.progress = &progress;
+  const stbi_io_callbacks io{&ProgressReader::read, &ProgressReader::skip, &ProgressReader::eof};
+  int got_w = 0, got_h = 0, got_channels = 0;
+  stbi_uc* decoded = stbi_load_from_callbacks(&io, &reader, &got_w, &got_h, &got_channels, channels);
+  if (reader.stopped) {
+    // Reads end at once; stb_image may still finish the picture (with zeros for the
+    // unread data), and that picture is dropped.
+    if (decoded) stbi_image_free(decoded);
+    throw FileError(where, "decoding cancelled");
+  }
+  Image image = take_decoded(decoded, got_w, got_h, got_channels, channels, where);
+  progress(1.0);
+  return image;
+}
+
+ImageInfo read_image_info(const std::string& bytes, const std::string& where) {
+  const HeaderChecked h = check_before_decoding(bytes, where, false);
+  ImageInfo info;
+  info.format = h.png ? ImageFormat::png : ImageFormat::jpeg;
+  info.width = h.width;
+  info.height = h.height;
+  info.channels = h.channels;
+  return info;
 }
 
 void save_png(const std::filesystem::path& path, const Image& image) {

@@ -10,13 +10,18 @@ namespace mien {
 
 void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,
                       double margin_fraction) {
-  const double margin = margin_fraction * std::max(image.width, image.height);
+  check_points_fit(points, image.width, image.height, points_path, margin_fraction);
+}
+
+void check_points_fit(const Shape& points, int width, int height, const std::string& points_path,
+                      double margin_fraction) {
+  const double margin = margin_fraction * std::max(width, height);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec2 p = points[i];
-    if (!(p.x >= -margin && p.y >= -margin && p.x <= image.width + margin && p.y <= image.height + margin))
+    if (!(p.x >= -margin && p.y >= -margin && p.x <= width + margin && p.y <= height + margin))
       throw FileError(points_path, "point " + std::to_string(i) + " (" + std::to_string(p.x) + ", " +
                                        std::to_string(p.y) + ") lies outside the " +
-                                       std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                       std::to_string(width) + "x" + std::to_string(height) +
                                        " image: is this the annotation of another photo?");
   }
 }

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <unistd.h>
 
+#include <stb/stb_image_write.h>  // declarations only: libstb carries the code
+
 #include "gui/app.h"
 #include "gui/photo_preview.h"
 #include "gui/queue_export.h"
@@ -207,4 +209,85 @@ TEST_CASE("App: a large photo opens in a background job, drawn from its reduced 
   CHECK(app.state.face.display.width == 1300);  // factor 2
   CHECK(app.state.face.display_factor == 2);
   CHECK(&app.state.face.shown() == &app.state.face.display);
+}
+
+namespace {
+
+/// A smooth 4000 x 4000 JPEG (stb, quality 85): a preview at 1/4 (1000 x 1000), and a
+/// full decode of a second or so, long after the preview has landed.
+fs::path write_big_jpeg(const fs::path& dir, const std::string& name) {
+  const int side = 4000;
+  Image img(side, side, 3);
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      for (int c = 0; c < 3; ++c) img.at(x, y, c) = static_cast<std::uint8_t>((x / 16 + y / 16 * (c + 1)) & 0xff);
+  std::string bytes;
+  stbi_write_jpg_to_func(
+      [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), static_cast<std::size_t>(size)); },
+      &bytes, side, side, 3, img.pixels.data(), 85);
+  std::ofstream(dir / name, std::ios::binary) << bytes;
+  return dir / name;
+}
+
+/// Polls the app's job (as the window does each frame) until `done` or the job ends.
+template <class Done>
+bool poll_until(App& app, Done done) {
+  for (int i = 0; i < 20000 && app.job.running(); ++i) {
+    app.poll_jobs();
+    if (done()) return true;
+    ::usleep(1000);
+  }
+  app.poll_jobs();
+  return done();
+}
+
+}  // namespace
+
+TEST_CASE("App: a large JPEG is open on its 1/4 preview at once; points placed on it stay when the photo arrives") {
+  IsolatedDirs dirs;
+  const fs::path dir = mien::test::temp_dir("app-large-jpeg");
+  const fs::path photo = write_big_jpeg(dir, "big.jpg");
+  AppOptions o = options({});
+  o.no_default_face = true;
+  App app(o);
+  app.open_photo_in_background(photo);
+  REQUIRE(poll_until(app, [&] { return app.state.face.loading(); }));  // the preview, before the photo
+  const FaceDocument& f = app.state.face;
+  CHECK(f.width() == 4000);
+  CHECK(f.height() == 4000);
+  CHECK(f.image.empty());
+  CHECK(f.display.width == 1000);  // 1/4: the first of 1/2, 1/4, 1/8 within kPreviewMaxSide
+  CHECK(f.display_factor == 4);
+  CHECK(app.state.view == View::annotate);
+  CHECK(app.job.running());
+  // A click on the preview places a point in the photo's pixels (annotate_panel.cpp).
+  app.record("place point 0");
+  app.state.edit.points = {Vec2(1234.5, 2345.25)};
+  app.points_changed();
+
+  REQUIRE(app.job.wait());
+  app.poll_jobs();
+  CHECK_FALSE(f.loading());
+  CHECK(f.image.width == 4000);
+  CHECK(f.display.width == 2000);  // the reduced copy (factor 2) replaces the preview
+  CHECK(f.display_factor == 2);
+  CHECK(f.image_path == fs::absolute(photo).lexically_normal());
+  REQUIRE(app.state.edit.points.size() == 1);
+  CHECK(app.state.edit.points[0] == Vec2(1234.5, 2345.25));
+  CHECK(app.state.undo.can_undo());  // the step made on the preview is still undoable
+}
+
+TEST_CASE("App: cancelling a large JPEG's load closes its preview") {
+  IsolatedDirs dirs;
+  const fs::path dir = mien::test::temp_dir("app-large-cancel");
+  const fs::path photo = write_big_jpeg(dir, "big.jpg");
+  AppOptions o = options({});
+  o.no_default_face = true;
+  App app(o);
+  app.open_photo_in_background(photo);
+  REQUIRE(poll_until(app, [&] { return app.state.face.loading(); }));
+  app.job.cancel();
+  CHECK(poll_until(app, [&] { return !app.job.running(); }));
+  CHECK_FALSE(app.state.face.has_image());
+  CHECK(app.state.messages.status == "Open big.jpg: cancelled");
 }

@@ -246,5 +246,67 @@ TEST_CASE("WarpRenderer: one upload, many destinations, each like a fresh headle
   }
 }
 
+
+TEST_CASE("WarpRenderer: a source uploaded in steps keeps the old one until its last step, then warps like set_source") {
+  test::context();
+  const Image old_source = test::synthetic_image(100, 80, 3, 11);
+  // 300 x 700 RGB: 900-byte rows, bands of 291 rows (256 KB), so three band steps.
+  const Image next = test::synthetic_image(300, 700, 3, 12);
+  auto identity = [](int w, int h) {
+    Mesh m;
+    m.vertices = {{w * 0.4, h * 0.6}, {0, 0}, {static_cast<double>(w), 0}, {static_cast<double>(w), static_cast<double>(h)}, {0, static_cast<double>(h)}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}};
+    return m;
+  };
+  WarpRenderer renderer;
+  renderer.set_source(old_source);
+  const Mesh small = identity(100, 80);
+  renderer.set_mesh(small.vertices, small.triangles);
+  renderer.set_destination(small.vertices);
+  CHECK_FALSE(renderer.source_pending());
+
+  renderer.begin_source(next);
+  CHECK(renderer.source_pending());
+  int steps = 0;
+  bool done = false;
+  while (!done && steps < 20) {
+    done = renderer.continue_source(next, 0.0);  // a zero budget: one band a step
+    ++steps;
+    if (!done) {
+      // The old source is still the one drawn and warped.
+      CHECK(renderer.width() == 100);
+      renderer.render();
+      CHECK(renderer.read_back() == old_source);
+    }
+  }
+  CHECK(done);
+  CHECK(steps == 5);  // three bands, the target's allocation, the swap
+  CHECK_FALSE(renderer.source_pending());
+  CHECK(renderer.width() == 300);
+  CHECK(renderer.height() == 700);
+  CHECK(renderer.channels() == 3);
+
+  std::mt19937 rng(5);
+  const Mesh mesh = test::random_face_mesh(300, 700, rng);
+  const std::vector<Vec2> to = test::random_expression(mesh, 300, 700, rng);
+  renderer.set_mesh(mesh.vertices, mesh.triangles);
+  renderer.set_destination(to);
+  renderer.render();
+  const Image staged = renderer.read_back();
+  const Image fresh = warp_image_headless(next, mesh.vertices, to, mesh.triangles);
+  test::context();
+  CHECK(staged == fresh);
+
+  // A begin while one is pending starts over; set_source replaces a pending one.
+  renderer.begin_source(old_source);
+  CHECK_FALSE(renderer.continue_source(old_source, 0.0));
+  renderer.begin_source(next);
+  CHECK_FALSE(renderer.continue_source(next, 0.0));
+  CHECK(renderer.width() == 300);
+  renderer.set_source(old_source);
+  CHECK_FALSE(renderer.source_pending());
+  CHECK(renderer.width() == 100);
+}
+
 }  // namespace
 }  // namespace mien::gl

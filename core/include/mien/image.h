@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace mien {
@@ -38,6 +40,16 @@ Image load_image(const std::filesystem::path& path, int channels = 0);
 /// load_image's decoder on bytes in memory (load_image reads the file and calls it);
 /// `name` is the file named in messages.
 Image decode_image(const std::string& bytes, const std::string& name, int channels = 0);
+
+/// Told the fraction (0..1) of the file read so far; returns false to stop the decode.
+using DecodeProgress = std::function<bool(double fraction_read)>;
+/// decode_image (the same decoder, the same pixels) that reports how much of the file it
+/// has read, every 1/64 of it and at the end (1). A baseline JPEG is decoded as it is
+/// read, so the fraction follows the work; a PNG is read whole before it is inflated, so
+/// most of its work comes after the fraction reaches 1. When `progress` returns false
+/// the reads stop and FileError "<name>: decoding cancelled" is thrown (a JPEG decoder
+/// may first run to the end of the picture on zeros).
+Image decode_image(const std::string& bytes, const std::string& name, int channels, const DecodeProgress& progress);
 
 /// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
 /// previous file is untouched and FileError names the path. Refuses an empty image or

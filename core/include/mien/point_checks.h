@@ -20,6 +20,9 @@ inline constexpr double kWarpMargin = 0.5;
 /// `margin_fraction` of the image size outside `image`.
 void check_points_fit(const Shape& points, const Image& image, const std::string& points_path,
                       double margin_fraction = kFaceMargin);
+/// The same for a photo known by its size only (its header read, its pixels still loading).
+void check_points_fit(const Shape& points, int width, int height, const std::string& points_path,
+                      double margin_fraction = kFaceMargin);
 
 /// FileError naming `points_path` and both indices when two points coincide (within
 /// 1e-6 px): a mesh over them would have a collapsed triangle and tear the image.
