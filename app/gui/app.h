@@ -29,6 +29,7 @@
 #include "gui/commands.h"
 #include "gui/documents.h"
 #include "gui/file_dialog.h"
+#include "gui/queue_state_file.h"
 #include "gui/frame_log.h"
 #include "gui/layout_report.h"
 #include "gui/live_warp.h"
@@ -114,6 +115,11 @@ class App {
   /// Everything unsaved (the quit question's "Save and quit"): the annotation, the
   /// training set, the trained model; true when nothing is left unsaved.
   bool save_all();
+  /// The quit question's "Save all": saves every unsaved document in turn, asking for a
+  /// file (one dialog after another) for each that has none yet, and quits when nothing
+  /// is left unsaved. A cancelled dialog or a failed save stops it, without quitting.
+  void save_all_and_quit();
+  bool saving_to_quit() const { return saving_to_quit_; }
   bool save_face();      ///< the annotation (Save As for the bundled face); true when saved
   bool save_training();  ///< the training set (asks where when never saved); true when saved
   void save_model_as(const std::filesystem::path& path);
@@ -194,9 +200,12 @@ class App {
   void register_commands();  // app_commands.cpp
   void register_queue_commands();  // app_queue.cpp
   void run_pending_script();
+  void continue_saving_to_quit();
   void autosave_if_due();
   void update_stats();
   void queue_points_changed();
+  /// Writes the queue's auto-placed / reviewed states beside its photos (queue_state_file.h).
+  void keep_queue_states();
   void queue_auto_placed(std::size_t index, const std::filesystem::path& photo, const Shape& points);
   void start_new_face();
 
@@ -216,6 +225,11 @@ class App {
   double last_frame_time_ = 0.0;
   double last_window_cpu_ = -1.0;  ///< the frame log's CPU clock at the last frame (seconds; -1 none yet)
   std::unique_ptr<FrameLog> frame_log_;
+  QueueStateFile queue_states_;  ///< the queue's auto-placed / reviewed states on disk
+  /// "Save all" in the quit question (continue_saving_to_quit): the document being saved.
+  enum class QuitSave { none, face, training, model };
+  bool saving_to_quit_ = false;
+  QuitSave quit_step_ = QuitSave::none;
 };
 
 }  // namespace mien::gui

@@ -210,6 +210,7 @@ bool App::save_face() {
     compact_journal(state.face.annotation_path);
     state.face.saved_points = state.edit.points;
     state.messages.info("saved " + state.face.annotation_path.string());
+    keep_queue_states();
     return true;
   } catch (const std::exception& e) {
     state.messages.error(e.what());
@@ -257,6 +258,45 @@ void App::save_current_view() {
         state.messages.info("nothing to save here (the annotation is saved; Model > Save model saves a model)");
       else save_face();
       break;
+  }
+}
+
+void App::save_all_and_quit() {
+  saving_to_quit_ = true;
+  quit_step_ = QuitSave::none;
+  continue_saving_to_quit();
+}
+
+void App::continue_saving_to_quit() {
+  if (!saving_to_quit_) return;
+  while (!dialog.is_open()) {  // a file dialog asks for a path: the next step waits for it
+    if (quit_step_ != QuitSave::none) {
+      const bool still = quit_step_ == QuitSave::face ? state.face_dirty()
+                         : quit_step_ == QuitSave::training ? state.training_dirty() : state.model.unsaved;
+      if (still) {  // its dialog was cancelled, or the save failed (its error is shown)
+        const char* what = quit_step_ == QuitSave::face ? "the annotation" : quit_step_ == QuitSave::training ? "the training set" : "the model";
+        saving_to_quit_ = false;
+        quit_step_ = QuitSave::none;
+        state.messages.info(std::string("not quitting: ") + what + " is not saved");
+        return;
+      }
+    }
+    if (state.face_dirty()) {
+      quit_step_ = QuitSave::face;
+      save_face();  // Save As (a dialog) for the bundled face
+    } else if (state.training_dirty()) {
+      quit_step_ = QuitSave::training;
+      save_training();  // a dialog when it was never saved
+    } else if (state.model.unsaved) {
+      quit_step_ = QuitSave::model;
+      dialog.open("Save model", FileDialog::Mode::save, {".json"}, dialog_dir(),
+                  [this](const fs::path& p) { save_model_as(p); }, state.model.model->kind() + ".json");
+    } else {
+      saving_to_quit_ = false;
+      quit_step_ = QuitSave::none;
+      commands.run("file.quit-discard");
+      return;
+    }
   }
 }
 

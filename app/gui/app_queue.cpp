@@ -29,7 +29,10 @@ void App::open_queue(FaceQueue queue, const std::string& what) {
   }
   state.queue = std::move(queue);
   state.previous_face_points.clear();
-  state.messages.info("queue: " + what + ", " + state.queue.counter_text());
+  // Auto-placed and reviewed are not in the points: they come back from the state file.
+  const std::size_t restored = queue_states_.restore(state.queue);
+  state.messages.info("queue: " + what + ", " + state.queue.counter_text() +
+                      (restored ? " (" + std::to_string(restored) + " auto-placed or reviewed, as left)" : ""));
   queue_go(0);
 }
 
@@ -51,6 +54,7 @@ bool App::queue_go(std::size_t index) {
     }
     q.mark_seen(static_cast<std::size_t>(current));
     if (state.face_complete()) state.previous_face_points = state.edit.points;
+    keep_queue_states();
   }
   const QueueItem& item = q.item(index);
   const auto arrived = [this, index] {
@@ -130,6 +134,13 @@ void App::queue_auto_placed(std::size_t index, const fs::path& photo, const Shap
     points_changed();
   }
   if (!is_open || state.edit.points == points) q.mark_auto_placed(index, points.size());
+  keep_queue_states();  // the worker has written the annotation: its state goes with it
+}
+
+void App::keep_queue_states() {
+  if (state.queue.empty()) return;
+  if (const std::string problem = queue_states_.save(state.queue); !problem.empty())
+    state.messages.info("queue states not kept: " + problem);
 }
 
 void App::queue_auto_place_all() {
@@ -282,7 +293,10 @@ void App::register_queue_commands() {
     const int cur = state.queue.current();
     if (cur < 0) return;
     if (!state.queue.toggle_reviewed(static_cast<std::size_t>(cur)))
-      state.messages.error("only a face with all " + std::to_string(state.schema->size()) + " points can be reviewed");
+      return state.messages.error("only a face with all " + std::to_string(state.schema->size()) + " points can be reviewed");
+    // Reviewed is kept for the points on disk: unsaved points are saved first.
+    if (state.face_dirty()) save_face();
+    keep_queue_states();
   }, has_queue);
   add("queue.start-from", "New faces start from: nothing | previous | auto", {}, [this](const std::string& arg) {
     if (arg == "nothing" || arg.empty()) state.queue_start = QueueStart::nothing;

@@ -208,21 +208,26 @@ void draw_modals(App& app) {
     app.unsaved_prompt = false;
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted("There are unsaved changes:");
+    ImGui::TextUnformatted("Quit with these unsaved?");
     if (state.face_dirty()) ImGui::BulletText("annotation of %s", state.face.image_path.filename().string().c_str());
     if (state.training_dirty()) ImGui::BulletText("the training set");
     if (state.model.unsaved)
       ImGui::BulletText("the trained model (%s), not saved to a file", state.model.model->kind().c_str());
     app.layout.text("unsaved", std::string(state.face_dirty() ? "annotation " : "") +
                                    (state.training_dirty() ? "training-set " : "") + (state.model.unsaved ? "model" : ""));
-    const bool save = ImGui::Button("Save and quit");
+    const int files_to_choose = (state.face_dirty() && (is_bundled(state.face.annotation_path) || state.face.annotation_path.empty())) +
+                                (state.training_dirty() && (state.training_doc.path.empty() || is_bundled(state.training_doc.path))) +
+                                (state.model.unsaved ? 1 : 0);
+    if (files_to_choose > 0)
+      ImGui::TextDisabled("Save all asks where to save %d of them, one after another, then quits.", files_to_choose);
+    const bool save = ImGui::Button("Save all");
     app.layout.item("modal.save-quit");
     if (save) {
       ImGui::CloseCurrentPopup();
-      if (app.save_all()) app.commands.run("file.quit-discard");
+      app.save_all_and_quit();
     }
     ImGui::SameLine();
-    const bool discard = ImGui::Button("Quit without saving");
+    const bool discard = ImGui::Button("Discard all");
     app.layout.item("modal.quit-discard");
     if (discard) {
       app.commands.run("file.quit-discard");

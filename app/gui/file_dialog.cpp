@@ -66,9 +66,14 @@ void FileDialog::refresh() {
 }
 
 void FileDialog::accept(const fs::path& p) {
-  visible_ = false;
   ImGui::CloseCurrentPopup();
-  if (on_accept_) on_accept_(p);
+  choose(p);
+}
+
+void FileDialog::choose(const fs::path& p) {
+  visible_ = false;
+  Accept accept = on_accept_;  // the callback may open the dialog again (the next save)
+  if (accept) accept(p);
 }
 
 void FileDialog::draw() {

@@ -20,6 +20,9 @@ class FileDialog {
             std::filesystem::path start_dir, Accept on_accept, std::string suggested = {});
   void draw();
   bool is_open() const { return visible_; }
+  /// What the dialog's own buttons do, without drawing (headless tests): accept `p`, or close.
+  void choose(const std::filesystem::path& p);
+  void cancel() { visible_ = false; }
 
  private:
   void refresh();

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "gui/background_job.h"
+#include "mien/image_preview.h"
+#include "mien/paths.h"
 
 namespace mien::gui {
 
@@ -65,7 +67,11 @@ void ThumbnailCache::work() {
     }
     Image thumb;
     try {
-      thumb = thumbnail_of(load_image(photo), max_side_);
+      const std::string bytes = read_file(photo);
+      const ImageInfo info = read_image_info(bytes, photo.string());
+      // A JPEG several times the thumbnail's size is decoded at 1/2 to 1/8 (image_preview.h).
+      const int d = info.format == ImageFormat::jpeg ? preview_denominator(info.width, info.height, 4 * max_side_) : 1;
+      thumb = thumbnail_of(d > 1 ? decode_jpeg_scaled(bytes, photo.string(), d) : decode_image(bytes, photo.string()), max_side_);
     } catch (const std::exception&) {
       // An unreadable photo gets no thumbnail; opening it names the problem.
     }
