@@ -144,10 +144,10 @@ void forehead_lines(const FoldDepths& f, const Shape& s, FaceNoise& noise, doubl
       const double wave = a1 * std::sin(f1 * x + p1) + a2 * std::sin(f2 * x + p2);
       line.push_back({x, mean_y + offset + arch * (along_brows(s, brow_y, x) - mean_y) + wave});
       const double taper = 1.0 - smoothstep(0.45, 1.0, std::abs(u));
-      const double broken = 0.15 + 0.85 * smoothstep(0.28, 0.62, 0.5 + 0.32 * std::sin(g1 * x + q1) + 0.18 * std::sin(g2 * x + q2));
+      const double broken = 0.3 + 0.7 * smoothstep(0.28, 0.62, 0.5 + 0.32 * std::sin(g1 * x + q1) + 0.18 * std::sin(g2 * x + q2));
       depth.push_back(along_brows(s, f.forehead, x) * taper * broken);
     }
-    add(c, std::move(line), std::move(depth), 0.33 * strength * scale, width, true, true);
+    add(c, std::move(line), std::move(depth), 0.40 * strength * scale, width, true, true);
     offset += 0.21 + 0.09 * noise.next();
   }
 }
@@ -280,6 +280,17 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
     add(c, {m + Vec2{-0.10, -0.22}, m + Vec2{0.10, -0.22}}, {1.0, 1.0}, 0.08 * f.chin, 0.12);
   }
 
+  // Lips stretched sideways (AU20, fear): the skin beside each corner bunches into a
+  // short near-vertical crease, the "tension dimple", with the skin beside it lit.
+  if (f.stretch > 0) {
+    for (double side : sides) {
+      const Vec2 k = s[side < 0 ? kMouthL : kMouthR];
+      add(c, {k + Vec2{side * 0.10, 0.10}, k + Vec2{side * 0.12, -0.01}, k + Vec2{side * 0.11, -0.13}},
+          {0.2, 1.0, 0.1}, -0.24 * f.stretch, 0.03);
+      add(c, {k + Vec2{side * 0.18, 0.08}, k + Vec2{side * 0.19, -0.10}}, {1.0, 0.3}, 0.07 * f.stretch, 0.05);
+    }
+  }
+
   // Mouth corners pulled down (AU15): a shadow running down and out from each corner,
   // the bulge beside it.
   if (f.corners_down > 0) {
@@ -295,6 +306,11 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
 
 /// Ratio offsets below this (in 1/255) draw nothing.
 constexpr double kInvisible = 0.5 / 255.0;
+/// A skin shadow's colour as a fraction of the lit skin's, per channel (R, G, B): red
+/// light travels furthest under the skin, so the red channel darkens least.
+constexpr std::array<double, 3> kShadowTint = {0.50, 0.36, 0.32};
+constexpr std::array<double, 3> kLuma = {0.299, 0.587, 0.114};
+
 /// How much the photo's own forehead creases deepen at a full brow raise: a crease 5%
 /// darker than the skin around it at rest becomes 5% x (1 + kDeepen) darker.
 constexpr double kDeepen = 3.0;
@@ -337,6 +353,7 @@ FoldDepths measure_fold_depths(const Shape& neutral, const Shape& synthesized) {
   const double lip_raise = (dy(kLipUpperL) + dy(kLipUpperMid) + dy(kLipUpperR)) / 3;
   f.nose = ramp(lip_raise - std::max(0.0, corner_up), 0.04, 0.15);
   f.nasolabial = std::max({f.nose, f.smile, 0.6 * ramp(corner_out, 0.05, 0.18)});
+  f.stretch = ramp(corner_out, 0.05, 0.18) * (1 - f.smile);
   const double lid_rise = 0.5 * (dy(kEyeLBottom) + dy(kEyeRBottom));
   f.lids = ramp(lid_rise, 0.015, 0.07);
   f.eye_narrowing = detail::lid_raise_amount(f.smile, lid_rise);
@@ -451,6 +468,17 @@ ImageLayer draw_folds(const Image& neutral_photo, const FaceRig& rig, const Synt
       }
   }
 
+  // A shadow in skin is not grey: light scattered under the skin leaves it redder
+  // than the lit skin around it. On a colour photo each shadow pixel is drawn in the
+  // colour the photo has there darkened per channel (kShadowTint), at the alpha that
+  // gives the ratio's luma, so over that colour "over" multiplies each channel by its
+  // own ratio (red least) and never lightens anything; without a photo (or on a grey
+  // one) in black, one ratio for every channel.
+  const bool tinted = photo && neutral_photo.channels >= 3;
+  const detail::WarpInverse colour_source =
+      !tinted ? detail::WarpInverse{}
+              : (skin.empty() ? detail::invert_warp(rig.mesh, face.moved, all.x0, all.y0, all.x1, all.y1) : source);
+
   ImageLayer layer{Image(w, h, 4, 0), all.x0, all.y0};
   bool drawn = false;
   for (int y = 0; y < h; ++y)
@@ -458,9 +486,26 @@ ImageLayer draw_folds(const Image& neutral_photo, const FaceRig& rig, const Synt
       // Shadows to a ratio of 0.35 at most, highlights to 1.25: folds, not ink.
       const double s = std::clamp(shade[static_cast<std::size_t>(y) * w + x], -0.65, 0.25);
       if (std::abs(s) < kInvisible) continue;
-      const std::uint8_t v = s < 0 ? 0 : 255;
-      layer.rgba.at(x, y, 0) = layer.rgba.at(x, y, 1) = layer.rgba.at(x, y, 2) = v;
-      layer.rgba.at(x, y, 3) = static_cast<std::uint8_t>(std::lround(std::abs(s) * 255.0));
+      Vec2 src;
+      if (s < 0 && tinted && colour_source.at(all.x0 + x, all.y0 + y, src)) {
+        const int sx = std::clamp(static_cast<int>(src.x), 0, neutral_photo.width - 1);
+        const int sy = std::clamp(static_cast<int>(src.y), 0, neutral_photo.height - 1);
+        double lit = 0, dark = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double c = neutral_photo.at(sx, sy, k), t = c * kShadowTint[static_cast<std::size_t>(k)];
+          lit += kLuma[static_cast<std::size_t>(k)] * c, dark += kLuma[static_cast<std::size_t>(k)] * t;
+          layer.rgba.at(x, y, k) = static_cast<std::uint8_t>(std::lround(t));
+        }
+        // Over the colour c, alpha a gives luma ratio 1 - a (1 - dark / lit).
+        const double a = lit > 1 ? std::min(1.0, -s / (1.0 - dark / lit)) : -s;
+        layer.rgba.at(x, y, 3) = static_cast<std::uint8_t>(std::lround(a * 255.0));
+      } else if (s < 0) {
+        layer.rgba.at(x, y, 0) = layer.rgba.at(x, y, 1) = layer.rgba.at(x, y, 2) = 0;
+        layer.rgba.at(x, y, 3) = static_cast<std::uint8_t>(std::lround(-s * 255.0));
+      } else {
+        layer.rgba.at(x, y, 0) = layer.rgba.at(x, y, 1) = layer.rgba.at(x, y, 2) = 255;
+        layer.rgba.at(x, y, 3) = static_cast<std::uint8_t>(std::lround(s * 255.0));
+      }
       drawn = drawn || layer.rgba.at(x, y, 3) > 0;
     }
   if (!drawn) return {};

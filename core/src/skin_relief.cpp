@@ -101,6 +101,31 @@ WarpInverse invert_warp(const Mesh& mesh, const std::vector<Vec2>& moved, int x0
   return inv;
 }
 
+std::array<double, 3> skin_tone(const Image& photo, const Shape& neutral) {
+  std::array<double, 3> ref{};
+  if (photo.empty() || neutral.size() < 10) return ref;
+  // The median of a patch between the inner brows: bare skin on every face, unlike the
+  // upper forehead under a fringe or the cheeks under a beard.
+  const FaceFrame frame = FaceFrame::of(neutral);
+  const Shape n = frame.to_normalized(neutral);
+  const Vec2 glabella = 0.5 * (n[kBrowLInner] + n[kBrowRInner]);
+  std::array<std::vector<double>, 3> patch;
+  const int colours = photo.channels >= 3 ? 3 : 1;
+  for (double dy = -0.08; dy <= 0.081; dy += 0.04)
+    for (double dx = -0.10; dx <= 0.101; dx += 0.025) {
+      const Vec2 p = frame.from_normalized(glabella + Vec2{dx, dy});
+      const int px = std::clamp(static_cast<int>(p.x), 0, photo.width - 1), py = std::clamp(static_cast<int>(p.y), 0, photo.height - 1);
+      for (int c = 0; c < colours; ++c) patch[static_cast<std::size_t>(c)].push_back(photo.at(px, py, c));
+    }
+  for (int c = 0; c < colours; ++c) {
+    auto& v = patch[static_cast<std::size_t>(c)];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    ref[static_cast<std::size_t>(c)] = v[v.size() / 2];
+  }
+  if (colours == 1) ref[1] = ref[2] = ref[0];
+  return ref;
+}
+
 double ForeheadSkin::valley_at(Vec2 p) const { return empty() ? 0.0 : bilinear(valley, x0, y0, width, height, p, 0.0); }
 double ForeheadSkin::skin_at(Vec2 p) const { return empty() ? 1.0 : bilinear(skin, x0, y0, width, height, p, 1.0); }
 
@@ -126,24 +151,8 @@ ForeheadSkin read_forehead(const Image& photo, const Shape& neutral) {
   const int w = x1 - x0, h = y1 - y0;
   f.x0 = x0, f.y0 = y0, f.width = w, f.height = h;
 
-  // The skin's own colour: the median of a patch between the inner brows (bare skin on
-  // every face, unlike the upper forehead under a fringe).
-  const Vec2 glabella = 0.5 * (n[kBrowLInner] + n[kBrowRInner]);
-  std::array<std::vector<double>, 3> patch;
+  const std::array<double, 3> ref = skin_tone(photo, neutral);
   const int colours = photo.channels >= 3 ? 3 : 1;
-  for (double dy = -0.08; dy <= 0.081; dy += 0.04)
-    for (double dx = -0.10; dx <= 0.101; dx += 0.025) {
-      const Vec2 p = frame.from_normalized(glabella + Vec2{dx, dy});
-      const int px = std::clamp(static_cast<int>(p.x), 0, photo.width - 1), py = std::clamp(static_cast<int>(p.y), 0, photo.height - 1);
-      for (int c = 0; c < colours; ++c) patch[static_cast<std::size_t>(c)].push_back(photo.at(px, py, c));
-    }
-  std::array<double, 3> ref{};
-  for (int c = 0; c < colours; ++c) {
-    auto& v = patch[static_cast<std::size_t>(c)];
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    ref[static_cast<std::size_t>(c)] = v[v.size() / 2];
-  }
-  if (colours == 1) ref[1] = ref[2] = ref[0];
   const double ref_luma = std::max(20.0, 0.299 * ref[0] + 0.587 * ref[1] + 0.114 * ref[2]);
 
   std::vector<float> luma(static_cast<std::size_t>(w) * h), skin(luma.size());

@@ -6,6 +6,7 @@
 // where the skin already creases: a 60-year-old's photo shows them at rest, a
 // 20-year-old's hardly at all, so the same brow raise folds the two differently.
 
+#include <array>
 #include <vector>
 
 #include "mien/image.h"
@@ -27,6 +28,10 @@ struct WarpInverse {
 /// The inverse of the warp that takes `mesh` (neutral vertices) to `moved` vertices,
 /// over the destination box [x0, x1) x [y0, y1).
 WarpInverse invert_warp(const Mesh& mesh, const std::vector<Vec2>& moved, int x0, int y0, int x1, int y1);
+
+/// The skin's colour (RGB; grey photos r = g = b): the median of a patch between the
+/// inner brows of `neutral` (FCP30, pixels). Zeros for an empty photo.
+std::array<double, 3> skin_tone(const Image& photo, const Shape& neutral);
 
 /// The neutral photo's forehead, sampled on its own pixel grid over a box from the
 /// brows to about 1.6 base above them.

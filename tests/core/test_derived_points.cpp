@@ -152,7 +152,7 @@ TEST_CASE("derived points: the rule of motion") {
 TEST_CASE("derived points: the triangle mode's mesh has them, and both modes move them alike") {
   const int size = 600;
   const Shape neutral = test::neutral_face(size, size);
-  const FaceRig tri = build_face_rig(neutral, size, size);
+  const FaceRig tri = build_face_rig(neutral, size, size, {WarpMode::triangles, true, true});
   REQUIRE(tri.derived.size() == 16);
   CHECK(tri.mesh.landmark_count == 30);
   CHECK(tri.mesh.derived_count == 16);

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "mien/annotation.h"
@@ -202,7 +203,7 @@ TEST_CASE("expression texture: the folds are where the Action Units put them") {
     double sum = 0;
     for (int y = 0; y < layer.rgba.height; ++y)
       for (int x = 0; x < layer.rgba.width; ++x) {
-        if (layer.rgba.at(x, y, 0) != 0) continue;  // shadows only
+        if (layer.rgba.at(x, y, 0) == 255) continue;  // shadows only (black, or tinted on a photo)
         const Vec2 p = frame.to_normalized(Vec2{layer.x + x + 0.5, layer.y + y + 0.5});
         if (p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1) sum += layer.rgba.at(x, y, 3) / 255.0;
       }
@@ -225,11 +226,11 @@ TEST_CASE("expression texture: the folds are where the Action Units put them") {
   CHECK(ink_in(sad, below_corners) > 5 * ink_in(happy, below_corners));
 }
 
-TEST_CASE("expression texture: a shadow multiplies the photo (hue kept), a highlight lightens it") {
+TEST_CASE("expression texture: without a photo a shadow multiplies (hue kept), a highlight lightens") {
   const BundledFace face = bundled_face();
   const auto model = load_model(asset_path(kDefaultModel));
   const FaceRig rig = build_face_rig(face.points, face.photo.width, face.photo.height);
-  const ImageLayer layer = expression_texture_layer(face.photo, rig, synthesize_face(rig, *model, single(2, 1.0)));
+  const ImageLayer layer = draw_expression_texture(Image{}, rig, synthesize_face(rig, *model, single(2, 1.0)));
   REQUIRE_FALSE(layer.empty());
   int shadows = 0, highlights = 0, darkest = 255;
   Image skin(face.photo.width, face.photo.height, 3, 0);
@@ -263,6 +264,52 @@ TEST_CASE("expression texture: a shadow multiplies the photo (hue kept), a highl
   CHECK(shadows > 200);
   CHECK(highlights > 50);
   CHECK(darkest < 150);  // the frown's deepest line darkens the skin by over 25%
+}
+
+TEST_CASE("expression texture: on a colour photo a shadow darkens the skin as deep, red least") {
+  const BundledFace face = bundled_face();
+  const auto model = load_model(asset_path(kDefaultModel));
+  const FaceRig rig = build_face_rig(face.points, face.photo.width, face.photo.height);
+  const SynthesizedFace angry = synthesize_face(rig, *model, single(2, 1.0));
+  const ImageLayer bare = draw_expression_texture(Image{}, rig, angry);
+  const ImageLayer layer = expression_texture_layer(face.photo, rig, angry);
+  REQUIRE_FALSE(layer.empty());
+  // Rendered, against the same warp without the texture: at the photo-less layer's
+  // shadow pixels the luma falls by its alpha (the tint changes the hue, not the
+  // depth: within 5%, the warp resampling the photo between the source pixel the tint
+  // reads and the one it lands on), and red falls least, blue most.
+  FaceRig plain_rig = rig;
+  plain_rig.options.expression_texture = false;
+  const Image tinted = render_face(face.photo, rig, angry), plain = render_face(face.photo, plain_rig, angry);
+  const auto luma = [](const Image& im, int x, int y) {
+    return 0.299 * im.at(x, y, 0) + 0.587 * im.at(x, y, 1) + 0.114 * im.at(x, y, 2);
+  };
+  double sum_tinted = 0, sum_black = 0, sum_photo = 0;
+  std::array<double, 3> channel_tinted{}, channel_plain{};
+  int pixels = 0;
+  for (int y = 0; y < bare.rgba.height; ++y)
+    for (int x = 0; x < bare.rgba.width; ++x) {
+      const int a = bare.rgba.at(x, y, 3);
+      if (a < 40 || bare.rgba.at(x, y, 0) != 0) continue;
+      const int px = bare.x + x, py = bare.y + y;
+      ++pixels;
+      sum_photo += luma(plain, px, py);
+      sum_black += luma(plain, px, py) * (1 - a / 255.0);
+      sum_tinted += luma(tinted, px, py);
+      for (int c = 0; c < 3; ++c) {
+        channel_tinted[static_cast<std::size_t>(c)] += tinted.at(px, py, c);
+        channel_plain[static_cast<std::size_t>(c)] += plain.at(px, py, c);
+      }
+    }
+  REQUIRE(pixels > 100);
+  CHECK(sum_black < 0.85 * sum_photo);
+  CHECK(std::abs(sum_tinted - sum_black) < 0.05 * (sum_photo - sum_black));
+  const double red = channel_tinted[0] / channel_plain[0], green = channel_tinted[1] / channel_plain[1],
+               blue = channel_tinted[2] / channel_plain[2];
+  CHECK(red > green);
+  CHECK(green > blue);
+  MESSAGE("angry's fold pixels: luma " << sum_photo / pixels << " -> " << sum_tinted / pixels << " (black folds: "
+          << sum_black / pixels << "); channel ratios r " << red << ", g " << green << ", b " << blue);
 }
 
 TEST_CASE("stack_layers: straight-alpha over, either layer alone when the other is empty") {

@@ -132,7 +132,7 @@ double teeth_rows(const Image& image, int x, int y0, int y1, double dark, double
 
 TEST_CASE("mouth interior: the opening runs through the schema's inner lip points, bowed") {
   const Shape neutral = test::open_jaw(test::neutral_face(400, 400), 0.2);
-  const FaceRig rig = build_face_rig(neutral, 400, 400);
+  const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true, true});  // its own chains
   const LipOpening o = inner_lip_opening(rig, neutral);
   REQUIRE(o.upper.size() == 13);
   REQUIRE(o.lower.size() == 13);

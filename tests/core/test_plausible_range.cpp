@@ -242,7 +242,7 @@ TEST_CASE("plausible range: touching inner lips are one point for the mesh, and 
     CHECK(m[upper] == mid);
     for (std::size_t i = 0; i < m.size(); ++i)
       if (i != lower && i != upper) CHECK(m[i] == r->points[i]);
-    const FaceRig rig = build_face_rig(r->points, 675, 675);
+    const FaceRig rig = build_face_rig(r->points, 675, 675, {WarpMode::triangles, true, true});  // vertices = points
     CHECK(rig.neutral == m);
     // Unmoved: the reference mesh exactly (so all sliders at zero warp nothing).
     CHECK(deform_face(rig, rig.neutral).moved == rig.mesh.vertices);

@@ -64,7 +64,7 @@ double shadow_in(const ImageLayer& layer, const FaceFrame& frame, double y0, dou
   double sum = 0;
   for (int y = 0; y < layer.rgba.height; ++y)
     for (int x = 0; x < layer.rgba.width; ++x) {
-      if (layer.rgba.at(x, y, 0) != 0) continue;
+      if (layer.rgba.at(x, y, 0) == 255) continue;  // highlights
       const Vec2 n = frame.to_normalized(Vec2{layer.x + x + 0.5, layer.y + y + 0.5});
       if (n.y >= y0 && n.y <= y1) sum += layer.rgba.at(x, y, 3) / 255.0;
     }
@@ -121,8 +121,9 @@ TEST_CASE("expression texture: a smile raises the lower lids over the eyes unles
   CHECK(depths.eye_narrowing > 0.02);
   CHECK(depths.eye_narrowing <= 0.07);
 
-  // The lid is drawn in the photo's own colours (not the folds' black and white), only
-  // around the eyes: between the eye corners, from the upper lid down into the cheek.
+  // The lid is drawn opaque in the photo's own colours (the folds are translucent),
+  // only around the eyes: between the eye corners, from the upper lid down into the
+  // cheek.
   const ImageLayer layer = expression_texture_layer(photo, rig, face);
   REQUIRE_FALSE(layer.empty());
   const FaceFrame frame = FaceFrame::of(face.points);
@@ -130,9 +131,7 @@ TEST_CASE("expression texture: a smile raises the lower lids over the eyes unles
   int coloured = 0, outside = 0;
   for (int y = 0; y < layer.rgba.height; ++y)
     for (int x = 0; x < layer.rgba.width; ++x) {
-      if (layer.rgba.at(x, y, 3) == 0) continue;
-      const int r = layer.rgba.at(x, y, 0), g = layer.rgba.at(x, y, 1);
-      if ((r == 0 || r == 255) && g == r) continue;
+      if (layer.rgba.at(x, y, 3) != 255) continue;
       ++coloured;
       const Vec2 p = frame.to_normalized(Vec2{layer.x + x + 0.5, layer.y + y + 0.5});
       outside += p.x < n[10].x - 0.05 || p.x > n[16].x + 0.05 || p.y > std::max(n[11].y, n[15].y) + 0.05 ||

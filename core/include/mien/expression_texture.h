@@ -23,6 +23,8 @@
 //  lower-lid crease (AU6/7)                  lower lids raised
 //  mentolabial crease, chin boss (AU17)      lower lip pushed up
 //  corner shadows (AU15)                     mouth corners pulled down
+//  tension creases beside the corners (AU20) corners pulled out, not up
+//  lower lids raised over the eyes (AU6)     a smile the lid FCPs do not follow
 //
 // A ratio r below 1 is drawn as black at alpha 1 - r ("over" then multiplies the photo
 // by r exactly, keeping its hue); above 1 as white at a small alpha. So the layer is an
@@ -53,6 +55,7 @@ struct FoldDepths {
   double lids = 0;          ///< AU6/7: lower lids raised
   double chin = 0;          ///< AU17: lower lip pushed up
   double corners_down = 0;  ///< AU15: mouth corners lowered
+  double stretch = 0;       ///< AU20: mouth corners pulled out, not up (fear)
   /// AU6: how far (base units) the lower lids still rise over the eyes, drawn by the
   /// layer: a smile's lift less what the lower-lid FCPs already rose (lid_raise.h).
   double eye_narrowing = 0;
@@ -60,7 +63,7 @@ struct FoldDepths {
   bool any() const {
     for (double f : forehead)
       if (f > 0) return true;
-    return frown > 0 || brow_shadow > 0 || eye_narrowing > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0;
+    return frown > 0 || brow_shadow > 0 || eye_narrowing > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0 || stretch > 0;
   }
 };
 

@@ -43,14 +43,14 @@ enum class WarpMode {
 std::string_view warp_mode_name(WarpMode mode);
 /// DataError listing the valid names for anything else.
 WarpMode parse_warp_mode(std::string_view name);
-/// The mode front ends start in. The smooth warp looks better on every face compared
-/// (docs/figures/warp_triangles_vs_smooth.png: no creases along the 90-triangle mesh's
-/// edges, the chin follows a dropping jaw, the lower lip stays one curve), but with it
-/// one London face (140, jaw opened by 0.12 of the mouth width) keeps 20.7% of its
-/// opened mouth in the lips' colour, over the mouth interior's 20% bar
-/// (tests/core/test_mouth_interior.cpp), so the paper's warp stays the default until
-/// the layer holds the bar in both modes.
-inline constexpr WarpMode kDefaultWarpMode = WarpMode::triangles;
+/// The mode front ends start in: the smooth warp. It looks better on every face
+/// compared (docs/figures/warp_triangles_vs_smooth.png: no creases along the triangle
+/// mesh's edges, the chin follows a dropping jaw, the lower lip stays one curve), and
+/// the mouth interior holds its bar in it on all 69 London faces (at most
+/// 13.5% of an opened mouth in the lips' colour at jaw 0.12, 16.2% at 0.3, against 20%:
+/// tests/core/test_mouth_interior.cpp, which checks both modes). The paper's
+/// triangle warp stays one option away (--warp triangles, the Mix view's radio button).
+inline constexpr WarpMode kDefaultWarpMode = WarpMode::smooth;
 
 struct SynthesisOptions {
   WarpMode warp = kDefaultWarpMode;
