@@ -62,7 +62,7 @@ int cmd_animate(const Args& args) {
               "Render an expression sequence on one face: from one emotion vector to another, or along a path "
               "through several, as PNG frames, a GIF or an MP4 (the last two through ffmpeg).");
   p.option("face", "IMG", "neutral face photo (default: the bundled face)")
-      .option("fcp", "ANN", "its 30 FCPs (default: the bundled annotation; with --face alone, placed by dlib)")
+      .option("fcp", "ANN", fcp_option_help(".json, .pts or .tem"))
       .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("emotion", "E", "animate from neutral to E, e.g. happy=1 (what the app exports)")
       .option("from", "E", "start here (default neutral) ...")

@@ -19,8 +19,7 @@ namespace mien::cli {
 int cmd_overlay(const Args& args) {
   ArgParser p("overlay", "Draw a face's FCPs (numbered) and its face frame (base, theta, origin, axes) into a PNG.");
   p.option("face", "IMG", "face photo (default: the bundled face)")
-      .option("fcp", "ANN", "its FCPs (.json, .pts or .tem) (default: the bundled annotation; with --face alone "
-                            "they are placed automatically by dlib)")
+      .option("fcp", "ANN", fcp_option_help(".json, .pts or .tem"))
       .option("scale", "K", "enlarge the photo K times before drawing, for legible labels (default 2)")
       .flag("names", "label points with their schema names instead of their numbers")
       .option("output", "OUT.png", "the PNG to write", "o");

@@ -96,7 +96,7 @@ int cmd_sheet(const Args& args) {
                        "degrees of happy and five mixtures, warped from a neutral face.");
   p.option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("face", "IMG", "neutral face photo (default: the bundled face)")
-      .option("fcp", "ANN", "its 30 FCPs (default: the bundled annotation; with --face alone, placed by dlib)")
+      .option("fcp", "ANN", fcp_option_help(".json, .pts or .tem"))
       .option("tile", "PX", "tile side in pixels (default 192)")
       .option("backend", "cpu|gl", "warp on the CPU (default) or the GPU")
       .option("warp", "triangles|smooth", warp_option_help())

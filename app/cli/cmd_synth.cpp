@@ -22,8 +22,7 @@ namespace mien::cli {
 int cmd_synth(const Args& args) {
   ArgParser p("synth", "Synthesize an expression on a neutral face and write the warped photo as PNG.");
   p.option("face", "IMG", "neutral face photo, PNG or JPEG (default: the bundled face)")
-      .option("fcp", "ANN", "its 30 FCPs: .json, .pts (30 or 68 points) or .tem (30 or 189) (default: the bundled "
-                            "annotation; with --face alone they are placed automatically by dlib)")
+      .option("fcp", "ANN", fcp_option_help(".json, .pts (30 or 68 points) or .tem (30 or 189)"))
       .option("model", "MODEL", "model file (default: " + std::string(kDefaultModel) + " in the asset directory)")
       .option("emotion", "E", "slider values, e.g. happy=0.8,sad=0.2 or six numbers (default: all zero = neutral)")
       .option("backend", "cpu|gl", "warp on the CPU (default: exact, no context to create) or on the GPU through OSMesa")
@@ -32,7 +31,7 @@ int cmd_synth(const Args& args) {
       .option("output", "OUT.png", "the PNG to write", "o")
       .option("points-out", "PTS", "also write the synthesized FCPs in image pixels (.json, .pts or .tem)")
       .epilog("Examples:\n  mien synth --emotion happy=1 -o happy.png\n"
-              "  mien synth --face photo.jpg --emotion happy=0.8,sad=0.2 -o out.png   (FCPs placed by dlib)");
+              "  mien synth --face photo.jpg --emotion happy=0.8,sad=0.2 -o out.png   (FCPs saved beside the photo, else dlib)");
   add_face_index_option(p);
   add_json_flag(p);
   if (!p.parse(args)) return 0;

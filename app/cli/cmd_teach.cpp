@@ -18,7 +18,7 @@ int cmd_teach(const Args& args) {
   p.option("step", "N", "1 points, 2 frame, 3 network, 4 rbn1 vs rbn2 vs additive, 5 displacements, 6 warp")
       .option("model", "M", "expression model (default: the bundled default model)")
       .option("face", "IMG", "face photo (default: the bundled face)")
-      .option("fcp", "ANN", "its FCPs (default: the bundled annotation)")
+      .option("fcp", "ANN", fcp_option_help(".json, .pts or .tem"))
       .option("emotion", "E", "sliders, e.g. happy=0.8,surprised=0.4 (default happy=0.8)")
       .option("size", "WxH", "page size in pixels (default 1280x800)")
       .option("triangle", "T", "step 6: the triangle to inspect (default: the one that moves most)")

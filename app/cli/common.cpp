@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "gl/headless_warp.h"
 #include "mien/annotation.h"
+#include "mien/batch_manifest.h"
 #include "mien/error.h"
 #include "mien/face_frame.h"
 #include "mien/paths.h"
@@ -77,11 +78,23 @@ Image render_on(Backend backend, const Image& photo, const FaceRig& rig, const S
 }
 
 FaceFiles face_files(const ArgParser& parser) {
-  if (parser.has("face-index") && parser.has("fcp"))
+  const bool automatic = parser.value_or("fcp", "") == "auto";
+  if (parser.has("face-index") && parser.has("fcp") && !automatic)
     throw UsageError("--face-index picks one of the faces found automatically: leave it out when --fcp is given");
-  if (parser.has("face") && !parser.has("fcp")) return {*parser.value("face"), {}};
+  if (parser.has("face") && (automatic || !parser.has("fcp"))) {
+    const std::string photo = *parser.value("face");
+    if (!automatic && !parser.has("face-index"))
+      if (const auto saved = annotation_beside(photo)) return {photo, saved->string(), true};
+    return {photo, {}};
+  }
+  if (automatic) throw UsageError("--fcp auto places the FCPs on a photo: give it with --face");
   return {parser.value_or("face", asset_path(kDefaultFace).string()),
           parser.value_or("fcp", asset_path(kDefaultFacePoints).string())};
+}
+
+std::string fcp_option_help(const std::string& formats) {
+  return "its FCPs: " + formats + " (default: the bundled annotation; with --face alone, the annotation saved "
+         "beside the photo, <stem>.fcp.json, .json, .pts or .tem, else placed by dlib; 'auto': placed by dlib)";
 }
 
 void add_face_index_option(ArgParser& parser) {
@@ -114,6 +127,9 @@ NeutralFace load_neutral_face(const ArgParser& parser, int channels) {
     check_points_fit(face.points, face.image, face.files.image);
     check_distinct_points(face.points, face.files.image);
   } else {
+    if (face.files.beside)
+      std::fprintf(stderr, "mien %s: the FCPs of %s (beside the photo; --fcp auto places them by dlib instead)\n",
+                   parser.command().c_str(), face.files.points.c_str());
     face.points = read_fcp30(face.files.points);
     check_points_fit(face.points, face.image, face.files.points);
     check_distinct_points(face.points, face.files.points);

@@ -30,13 +30,21 @@ class ArgParser;
 /// A neutral face and its FCP file, as the --face / --fcp options chose them.
 struct FaceFiles {
   std::string image;
-  std::string points;  ///< empty: place the FCPs automatically (a --face without --fcp)
+  std::string points;  ///< empty: place the FCPs automatically
+  bool beside = false; ///< `points` was found beside the photo, not named by --fcp
 };
 
-/// Reads --face and --fcp: both default to the bundled face; a --face without --fcp
-/// leaves `points` empty (the FCPs are placed automatically); --face-index with --fcp is
-/// a UsageError (there is nothing to pick from).
+/// Reads --face and --fcp: both default to the bundled face. A --face without --fcp takes
+/// the annotation saved beside the photo (annotation_beside: what the app and `mien batch`
+/// use, so a hand-corrected annotation is never silently replaced by dlib's guess), else
+/// leaves `points` empty (placed automatically); `--fcp auto` or --face-index always
+/// places them automatically. --face-index with an --fcp file is a UsageError (there is
+/// nothing to pick from).
 FaceFiles face_files(const ArgParser& parser);
+
+/// The --fcp option's help text for commands that take --face: `formats` says which files
+/// (".json, .pts or .tem"), the rest is the rule face_files applies.
+std::string fcp_option_help(const std::string& formats);
 
 /// The options every command that loads a neutral face offers besides --face/--fcp.
 void add_face_index_option(ArgParser& parser);

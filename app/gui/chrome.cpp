@@ -281,12 +281,17 @@ void draw_frame(App& app, double now) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   if (side_w > 0.0f) {
     ImGui::BeginChild("side", ImVec2(side_w, avail.y - status_h), true);
+    // Tab is the app's neutral/synthesized toggle (view.toggle-neutral): ImGui's tabbing
+    // would also turn the panel's first slider into a text field, and the next Tab would go
+    // there instead of to the view. Ctrl+click still types a value into a slider.
+    ImGui::PushAllowKeyboardFocus(false);
     switch (app.state.view) {
       case View::annotate: app.annotate_panel.draw_side(app); break;
       case View::train: app.train_panel.draw_side(app); break;
       case View::mix: app.mix_panel.draw_side(app); break;
       case View::teach: app.teach_panel.draw_side(app); break;
     }
+    ImGui::PopAllowKeyboardFocus();
     ImGui::EndChild();
     app.layout.item("side");
     ImGui::SameLine(0.0f, 0.0f);

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "mien/emotion.h"
+#include "mien/model_reach.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
 #include "gui/point_labels.h"
@@ -38,6 +39,7 @@ void MixPanel::draw_side(App& app) {
   }
   ImGui::Spacing();
   draw_emotion_sliders(app, "mix.slider.");
+  draw_inert_emotions_note(app);
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
   app.layout.item("mix.reset");
   ImGui::SameLine();
@@ -219,6 +221,22 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
   }
 }
 
+
+void draw_inert_emotions_note(App& app) {
+  const auto& model = app.state.model.model;
+  if (!model) return;
+  // Six evaluations of the model: cheap enough for every frame, and never stale.
+  const std::vector<std::size_t> inert = inert_emotions(*model);
+  if (inert.empty()) return;
+  std::string names;
+  for (std::size_t e : inert) names += (names.empty() ? "" : ", ") + std::string(kEmotionNames[e]);
+  const std::string note = "This model moves (almost) nothing for " + names +
+                           ": it was not trained on " + (inert.size() == 1 ? "it." : "them.");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.75f, 0.3f, 1.0f));
+  ImGui::TextWrapped("%s", note.c_str());
+  ImGui::PopStyleColor();
+  app.layout.text("mix.inert", names);
+}
 
 void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
   auto& s = app.state;

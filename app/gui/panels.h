@@ -93,4 +93,8 @@ void undo_guard(App& app, const std::string& label, const std::function<void(Edi
 /// per drag; `layout_prefix` names them for --print-layout ("mix.slider.").
 void draw_emotion_sliders(App& app, const std::string& layout_prefix);
 
+/// Under the sliders: the emotions the current model moves nothing for (model_reach.h),
+/// so a slider that does nothing says why; nothing when every emotion moves the face.
+void draw_inert_emotions_note(App& app);
+
 }  // namespace mien::gui

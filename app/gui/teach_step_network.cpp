@@ -381,12 +381,19 @@ void TeachView::draw_network_additive(const TeachInputs& in, ImVec2 min, ImVec2 
       for (std::size_t k = 0; k < c.degrees.size(); ++k) draw->AddCircleFilled(ax.at(c.degrees[k], rms(c.values[k])), 3.5f, teach::emotion_colour(e));
       if (in.emotion[e] != 0.0) draw->AddCircle(ax.at(in.emotion[e], rms(model.curve_value(e, in.emotion[e]))), 7.0f, IM_COL32(255, 255, 255, 255), 0, 2.0f);
     }
-    // Legend inside the plot, top-left.
-    float ly = ax.min.y + 4;
+    // Legend inside the plot, top-left: one name a line while six lines take at most 40% of
+    // the plot's height, else (presenter mode's large text, a small window) in rows across
+    // it, so it never covers the curves' lower part or runs below the axis.
+    const float tag_h = lh + 5;
+    const bool stacked = kEmotionCount * tag_h <= 0.4f * (ax.max.y - ax.min.y);
+    float lx = ax.min.x + 4, ly = ax.min.y + 4;
     for (std::size_t e = 0; e < kEmotionCount; ++e) {
       const std::string name(kEmotionNames[e]);
-      const ImVec2 sz = teach::tag(draw, ImVec2(ax.min.x + 4, ly), name, teach::emotion_colour(e));
-      ly += sz.y + 1;
+      const float w = ImGui::CalcTextSize(name.c_str()).x + 10;
+      if (!stacked && lx > ax.min.x + 4 && lx + w > ax.max.x - 4) lx = ax.min.x + 4, ly += tag_h;
+      const ImVec2 sz = teach::tag(draw, ImVec2(lx, ly), name, teach::emotion_colour(e));
+      if (stacked) ly += sz.y + 1;
+      else lx += sz.x + 6;
     }
     teach::tag(draw, ImVec2(ax.max.x - ImGui::CalcTextSize("dots: trained degrees").x - 12, ax.max.y - lh - 8), "dots: trained degrees",
                kText);
@@ -452,11 +459,12 @@ void TeachView::draw_network_additive(const TeachInputs& in, ImVec2 min, ImVec2 
     draw->AddPolyline(cl.data(), static_cast<int>(cl.size()), IM_COL32(120, 200, 255, 255), 0, 2.0f);
     const ImVec2 t1 = teach::tag(draw, ImVec2(ax.min.x + 4, ax.min.y + 4),
                                  format("gate sum x_a^2 x_b^2 (max %.3g)", gmax < 1e-11 ? 0.0 : gmax), IM_COL32(255, 210, 60, 255));
-    teach::tag(draw, ImVec2(ax.min.x + 4, ax.min.y + 6 + t1.y),
-               format("correction, RMS (max %.3g base)", cmax < 1e-11 ? 0.0 : cmax), IM_COL32(120, 200, 255, 255));
+    const ImVec2 t2 = teach::tag(draw, ImVec2(ax.min.x + 4, ax.min.y + 6 + t1.y),
+                                 format("correction, RMS (max %.3g base)", cmax < 1e-11 ? 0.0 : cmax), IM_COL32(120, 200, 255, 255));
+    // Under the two keys (never over them, whatever the font size), else near the axis.
     if (gmax < 1e-11)
-      teach::tag(draw, ImVec2(ax.min.x + 4, ax.max.y - 2 * lh - 12), "at most one slider is set: gate and correction are zero",
-                 kText);
+      teach::tag(draw, ImVec2(ax.min.x + 4, std::max(ax.min.y + 8 + t1.y + t2.y, ax.max.y - 2 * lh - 12)),
+                 "at most one slider is set: gate and correction are zero", kText);
   }
 
   // (d) each part's share of the output at the sliders.

@@ -118,15 +118,25 @@ void TeachView::draw_page(const TeachInputs& in, ImVec2 size, LayoutReport* layo
                                                  in.model->kind().c_str(), format_emotion(in.emotion).c_str())
                                  : std::string("no model loaded");
     const ImVec2 rs = ImGui::CalcTextSize(right.c_str());
-    teach::label(draw, ImVec2(origin.x + size.x - pad - rs.x - 2, y + (ts.y - rs.y) / 2), ImVec2(rs.x + 2, rs.y), right,
-                 IM_COL32(170, 200, 255, 255));
     // Six dots: the steps, the current one lit.
+    const float dot_step = 16.0f, dots_x = origin.x + pad + ts.x + 24;
     for (int k = 1; k <= kTeachSteps; ++k) {
-      const ImVec2 c(origin.x + pad + ts.x + 24 + static_cast<float>(k - 1) * 16.0f, y + ts.y / 2);
+      const ImVec2 c(dots_x + static_cast<float>(k - 1) * dot_step, y + ts.y / 2);
       draw->AddCircleFilled(c, k == settings.step ? 5.5f : 4.0f,
                             k == settings.step ? IM_COL32(255, 210, 80, 255) : IM_COL32(120, 120, 130, 255));
     }
-    y += ts.y + 6;
+    // The model and sliders at the right end of the title line, or on a line of their own
+    // under it when they would run into the dots (presenter mode's large text, a narrow page).
+    const float dots_end = dots_x + static_cast<float>(kTeachSteps - 1) * dot_step + 16.0f;
+    const float right_x = origin.x + size.x - pad - rs.x - 2;
+    if (right_x >= dots_end) {
+      teach::label(draw, ImVec2(right_x, y + (ts.y - rs.y) / 2), ImVec2(rs.x + 2, rs.y), right, IM_COL32(170, 200, 255, 255));
+      y += ts.y + 6;
+    } else {
+      y += ts.y + 4;
+      teach::label(draw, ImVec2(origin.x + pad, y), ImVec2(rs.x + 2, rs.y), right, IM_COL32(170, 200, 255, 255));
+      y += rs.y + 6;
+    }
   }
   // The paragraph: wrapped to the page width.
   const std::string text = paragraph(settings.step, in);

@@ -281,6 +281,26 @@ auto_place)
   expect 0 "$MIEN" synth --face "$london" --fcp "$work/001.json" --emotion happy=1 -o "$work/out2.png"
   expect 0 "$IMGDIFF" "$work/out.png" "$work/out2.png" --max-diff 0
   expect 0 "$MIEN" overlay --face "$london" -o "$work/overlay.png"; contains "placed the 30 FCPs automatically"
+  # An annotation saved beside the photo (the app's, a hand-corrected one) is what --face
+  # alone uses, as in the app and `mien batch`; `--fcp auto` still asks dlib.
+  mkdir -p "$work/saved" && cp "$london" "$work/saved/001_neutral.jpg"
+  python3 - "$work/001.json" "$work/saved/001_neutral.fcp.json" <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1]))
+a["points"][18][0] -= 6  # a hand correction: the left mouth corner 6 px further out
+a["image"] = "001_neutral.jpg"
+json.dump(a, open(sys.argv[2], "w"))
+PY
+  expect 0 "$MIEN" synth --face "$work/saved/001_neutral.jpg" --emotion happy=1 -o "$work/beside.png"
+  contains "001_neutral.fcp.json (beside the photo"
+  expect 0 "$MIEN" synth --face "$work/saved/001_neutral.jpg" --fcp "$work/saved/001_neutral.fcp.json" \
+    --emotion happy=1 -o "$work/beside2.png"
+  expect 0 "$IMGDIFF" "$work/beside.png" "$work/beside2.png" --max-diff 0
+  expect 1 "$IMGDIFF" "$work/beside.png" "$work/out.png" --max-diff 0
+  expect 0 "$MIEN" synth --face "$work/saved/001_neutral.jpg" --fcp auto --emotion happy=1 -o "$work/auto.png"
+  contains "placed the 30 FCPs automatically (dlib)"
+  expect 0 "$IMGDIFF" "$work/auto.png" "$work/out.png" --max-diff 0
+  expect 2 "$MIEN" synth --fcp auto -o "$work/x.png"; contains "give it with --face"
   # No face: a flat grey picture is refused, naming the photo.
   convert -size 300x300 xc:gray50 "$work/blank.png" 2>/dev/null || skip "ImageMagick convert absent"
   expect 1 "$MIEN" synth --face "$work/blank.png" --emotion happy=1 -o "$work/blank_out.png"

@@ -8,7 +8,8 @@ add-expressive, train.label; the set is saved as training.json). Then, as a user
   - the Train panel starts on the documented defaults (additive, automatic sigma) and
     says the three photos with one label are averaged into one sample;
   - a click on Train trains (no refusal), the panel reports the same sentence;
-  - F3 opens Mix on subject 001's neutral; dragging happy to 1 moves the mouth.
+  - F3 opens Mix on subject 001's neutral; it names the five emotions the model was not
+    trained on; dragging happy to 1 moves the mouth; Tab, twice, toggles the view twice.
 Checked: the synthesized points the app reports equal, to 1e-6 px, those of the CLI
 (`mien train --average-duplicates` on the same training.json, then `mien synth
 --points-out`), i.e. the GUI combines duplicates as the CLI does; the mouth corners
@@ -59,6 +60,10 @@ def inner(mien, assets):
                           and "mix.slider.happy" in l["items"])
         if layout["texts"]["mix.face"] != "001_neutral.jpg":
             fail("Mix shows %r, expected 001_neutral.jpg" % layout["texts"]["mix.face"])
+        # A model trained on smiles only: the five other sliders would do nothing unexplained.
+        inert = layout["texts"].get("mix.inert")
+        if inert != "sad, angry, fear, surprised, disgusted":
+            fail("Mix's note on the untrained emotions says %r" % inert)
         app.mouse_away()
         before = app.screenshot(os.path.join(work, "before.png"))
         x, y, w, h = layout["items"]["mix.slider.happy"]
@@ -68,6 +73,12 @@ def inner(mien, assets):
         after = app.screenshot(os.path.join(work, "after.png"))
         layout = app.layout()
         gui_points = [[float(v) for v in p.split(",")] for p in layout["texts"]["mix.synthesized"].split()]
+        # Tab toggles the view, every time: after a slider drag ImGui's own tabbing used to
+        # turn the next slider into a text field and take the second Tab.
+        app.key("Tab")
+        app.wait("Tab: the synthesized face alone", lambda l: "neutral" not in l["views"] and "synthesized" in l["views"])
+        app.key("Tab")
+        app.wait("Tab again: the neutral face alone", lambda l: "synthesized" not in l["views"] and "neutral" in l["views"])
 
         app.key("ctrl+q")  # the trained model is not saved: the app asks
         app.wait("the unsaved-model question", lambda l: "modal.quit-discard" in l["items"]
