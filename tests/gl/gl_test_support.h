@@ -92,8 +92,12 @@ struct Parity {
   double percent_within_one() const { return inside ? 100.0 * static_cast<double>(within_one) / static_cast<double>(inside) : 100.0; }
 };
 
+/// `layer`, when given, marks pixels an overlay layer covers: they count as neither inside
+/// nor outside (the layer's own parity check measures them), since a layer may reach past
+/// the moved triangles (the expression texture's folds over a still forehead, say).
 inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vector<Vec2>& from,
-                             const std::vector<Vec2>& to, const std::vector<Triangle>& triangles) {
+                             const std::vector<Vec2>& to, const std::vector<Triangle>& triangles,
+                             const std::vector<std::uint8_t>* layer = nullptr) {
   REQUIRE(gpu.width == cpu.width);
   REQUIRE(gpu.height == cpu.height);
   REQUIRE(gpu.channels == cpu.channels);
@@ -105,8 +109,9 @@ inline Parity measure_parity(const Image& gpu, const Image& cpu, const std::vect
   }
   auto is_warped = [&](int x, int y) { return warped[static_cast<std::size_t>(y) * cpu.width + x] != 0; };
   const mien::test::ImageDifference in = mien::test::compare_images(gpu, cpu, is_warped);
-  const mien::test::ImageDifference out =
-      mien::test::compare_images(gpu, cpu, [&](int x, int y) { return !is_warped(x, y); });
+  auto under_layer = [&](int x, int y) { return layer && (*layer)[static_cast<std::size_t>(y) * cpu.width + x] != 0; };
+  const mien::test::ImageDifference out = mien::test::compare_images(
+      gpu, cpu, [&](int x, int y) { return !is_warped(x, y) && !under_layer(x, y); });
   Parity p;
   p.inside = in.pixels;
   p.exact = in.pixels - in.differing;

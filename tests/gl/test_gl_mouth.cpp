@@ -168,8 +168,11 @@ TEST_CASE("GL mouth interior matches the CPU on London faces (surprised, fear, h
       with_layer += !layer.empty();
       const Image cpu = render_face(photo, rig, face);
       const Image gpu = warp_image_headless(photo, rig.mesh.vertices, face.moved, rig.mesh.triangles, layer);
-      const test::Parity p = test::measure_parity(gpu, cpu, rig.mesh.vertices, face.moved, rig.mesh.triangles);
-      const LayerParity m = measure_layer(gpu, cpu, layer_mask(layer, photo.width, photo.height));
+      const std::vector<std::uint8_t> covered = layer_mask(layer, photo.width, photo.height);
+      // Pixels under the layer are the layer check's (within 1 level); every other pixel
+      // outside the moved triangles must be the photo's, bit for bit.
+      const test::Parity p = test::measure_parity(gpu, cpu, rig.mesh.vertices, face.moved, rig.mesh.triangles, &covered);
+      const LayerParity m = measure_layer(gpu, cpu, covered);
       INFO(std::string(c.name) << ", subject " << pair.neutral->subject << ": warped within 1: " << p.percent_within_one()
                   << "%, max " << p.max_difference << "; mouth " << m.pixels << " px, within 1: " << m.percent()
                   << "%, max " << m.max_difference);
