@@ -78,6 +78,21 @@ double largest_move(const Shape& a, const Shape& b, double base) {
   return m;
 }
 
+/// The paper's five mixtures at (1, 1): happy+sad, sad+angry, angry+fear, fear+surprised,
+/// happy+surprised.
+std::vector<EmotionVector> paper_mixtures() {
+  const char* pairs[5][2] = {{"happy", "sad"}, {"sad", "angry"}, {"angry", "fear"}, {"fear", "surprised"},
+                             {"happy", "surprised"}};
+  std::vector<EmotionVector> mixtures;
+  for (const auto& p : pairs) {
+    EmotionVector v{};
+    v[static_cast<std::size_t>(emotion_index(p[0]))] = 1.0;
+    v[static_cast<std::size_t>(emotion_index(p[1]))] = 1.0;
+    mixtures.push_back(v);
+  }
+  return mixtures;
+}
+
 EmotionVector single(std::size_t e, double t) {
   EmotionVector v{};
   v[e] = t;
@@ -137,12 +152,7 @@ void check_face(const TestFace& face, const ExpressionModel& model, Tally& tally
       previous_along = along;
     }
   }
-  const char* pairs[5][2] = {{"happy", "sad"}, {"sad", "angry"}, {"angry", "fear"}, {"fear", "surprised"},
-                             {"happy", "surprised"}};
-  for (const auto& p : pairs) {
-    EmotionVector v{};
-    v[static_cast<std::size_t>(emotion_index(p[0]))] = 1.0;
-    v[static_cast<std::size_t>(emotion_index(p[1]))] = 1.0;
+  for (const EmotionVector& v : paper_mixtures()) {
     const SynthesizedFace f = synthesize_face(rig, model, v);
     tally.folded += !f.foldovers.empty();
     tally.limited += f.points != model.synthesize(rig.neutral, v);
@@ -272,14 +282,7 @@ TEST_CASE("plausible range: the smooth warp folds nothing either, derived points
     std::vector<EmotionVector> cases;
     for (std::size_t e = 0; e < kEmotionCount; ++e)
       for (int k = 1; k <= 20; ++k) cases.push_back(single(e, kEmotionRange.max * k / 20.0));
-    const char* pairs[5][2] = {{"happy", "sad"}, {"sad", "angry"}, {"angry", "fear"}, {"fear", "surprised"},
-                               {"happy", "surprised"}};
-    for (const auto& p : pairs) {
-      EmotionVector v{};
-      v[static_cast<std::size_t>(emotion_index(p[0]))] = 1.0;
-      v[static_cast<std::size_t>(emotion_index(p[1]))] = 1.0;
-      cases.push_back(v);
-    }
+    for (const EmotionVector& v : paper_mixtures()) cases.push_back(v);
     for (const EmotionVector& v : cases) {
       const SynthesizedFace f = synthesize_face(rig, *model, v);
       ++results;
