@@ -7,7 +7,7 @@ endif()
 file(GLOB MIEN_CORE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core_*.cpp)
 if(MIEN_CORE_BENCH_SOURCES)
   add_executable(mien_bench_core ${MIEN_CORE_BENCH_SOURCES})
-  target_link_libraries(mien_bench_core PRIVATE mien_core benchmark::benchmark_main mien_warnings)
+  target_link_libraries(mien_bench_core PRIVATE mien_core benchmark::benchmark_main mien_warnings PkgConfig::STB)  # STB: core_image encodes its input
   target_compile_definitions(mien_bench_core PRIVATE MIEN_BENCH_SHARED_DATA="${MIEN_SHARED_DATA_DIR}")
   # core_train.cpp trains on the tests' synthetic samples (tests/core/synthetic_training.h).
   target_include_directories(mien_bench_core PRIVATE ${PROJECT_SOURCE_DIR}/tests)

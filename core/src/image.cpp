@@ -14,6 +14,7 @@
 #include "mien/error.h"
 #include "mien/paths.h"
 #include "mien/assert.h"
+#include "jpeg_decoder.h"
 
 namespace mien {
 namespace {
@@ -159,8 +160,15 @@ HeaderChecked check_before_decoding(const std::string& bytes, const std::string&
     throw FileError(where, size_problem(pw, ph));
   HeaderChecked h;
   h.png = png;
-  if (!stbi_info_from_memory(data, size, &h.width, &h.height, &h.channels))
-    throw FileError(where, "unreadable image header (" + stb_reason() + ")");
+  if (png) {
+    if (!stbi_info_from_memory(data, size, &h.width, &h.height, &h.channels))
+      throw FileError(where, "unreadable image header (" + stb_reason() + ")");
+  } else {
+    const jpeg::Header header = jpeg::read_header(bytes, where);
+    h.width = header.width;
+    h.height = header.height;
+    h.channels = header.components == 1 ? 1 : 3;  // what decode_image returns for channels 0
+  }
   if (h.width <= 0 || h.height <= 0 || h.width > kMaxImageSide || h.height > kMaxImageSide)
     throw FileError(where, size_problem(static_cast<std::uint64_t>(h.width), static_cast<std::uint64_t>(h.height)));
   if (!whole_file) return h;
@@ -216,35 +224,42 @@ struct ProgressReader {
 }  // namespace
 
 Image decode_image(const std::string& bytes, const std::string& where, int channels) {
-  MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
-  check_before_decoding(bytes, where, true);
-  int got_w = 0, got_h = 0, got_channels = 0;
-  stbi_uc* decoded = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()),
-                                           &got_w, &got_h, &got_channels, channels);
-  return take_decoded(decoded, got_w, got_h, got_channels, channels, where);
+  return decode_image(bytes, where, channels, DecodeProgress{});
 }
 
 Image decode_image(const std::string& bytes, const std::string& where, int channels, const DecodeProgress& progress) {
   MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
-  if (!progress) return decode_image(bytes, where, channels);
-  check_before_decoding(bytes, where, true);
-  // The same decoder as decode_image, fed through callbacks: the same pixels, and a
-  // report every 1/64 of the file read.
-  ProgressReader reader;
-  reader.bytes = &bytes;
-  reader.report_every = std::max<std::size_t>(1, bytes.size() / 64);
-  reader.progress = &progress;
-  const stbi_io_callbacks io{&ProgressReader::read, &ProgressReader::skip, &ProgressReader::eof};
-  int got_w = 0, got_h = 0, got_channels = 0;
-  stbi_uc* decoded = stbi_load_from_callbacks(&io, &reader, &got_w, &got_h, &got_channels, channels);
-  if (reader.stopped) {
-    // Reads end at once; stb_image may still finish the picture (with zeros for the
-    // unread data), and that picture is dropped.
-    if (decoded) stbi_image_free(decoded);
-    throw FileError(where, "decoding cancelled");
+  const HeaderChecked header = check_before_decoding(bytes, where, true);
+  Image image;
+  if (!header.png) {
+    jpeg::DecodeOptions options;
+    options.channels = channels;
+    options.progress = &progress;
+    image = jpeg::decode(bytes, where, options);
+  } else if (!progress) {
+    int got_w = 0, got_h = 0, got_channels = 0;
+    stbi_uc* decoded = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                             static_cast<int>(bytes.size()), &got_w, &got_h, &got_channels, channels);
+    return take_decoded(decoded, got_w, got_h, got_channels, channels, where);
+  } else {
+    // The same decoder fed through callbacks: the same pixels, and a report every 1/64
+    // of the file read.
+    ProgressReader reader;
+    reader.bytes = &bytes;
+    reader.report_every = std::max<std::size_t>(1, bytes.size() / 64);
+    reader.progress = &progress;
+    const stbi_io_callbacks io{&ProgressReader::read, &ProgressReader::skip, &ProgressReader::eof};
+    int got_w = 0, got_h = 0, got_channels = 0;
+    stbi_uc* decoded = stbi_load_from_callbacks(&io, &reader, &got_w, &got_h, &got_channels, channels);
+    if (reader.stopped) {
+      // Reads end at once; stb_image may still finish the picture (with zeros for the
+      // unread data), and that picture is dropped.
+      if (decoded) stbi_image_free(decoded);
+      throw FileError(where, "decoding cancelled");
+    }
+    image = take_decoded(decoded, got_w, got_h, got_channels, channels, where);
   }
-  Image image = take_decoded(decoded, got_w, got_h, got_channels, channels, where);
-  progress(1.0);
+  if (progress) progress(1.0);
   return image;
 }
 

@@ -120,14 +120,14 @@ TEST_CASE("image preview: a PNG or a broken JPEG has no scaled decode (FileError
   mien::save_png(dir / "a.png", Image(8, 8, 3, 100));
   CHECK_THROWS_WITH_AS(mien::decode_jpeg_scaled(mien::read_file(dir / "a.png"), "a.png", 8),
                        "a.png: not a JPEG file (no scaled decode for PNG)", mien::FileError);
-  // A real JPEG whose first scan names a component the frame does not have (id 9):
-  // its header still reads (size, channels), but its scan cannot be decoded.
+  // A real JPEG whose first scan asks for Huffman tables 3 (none is defined): its header
+  // still reads (size, channels), but its scan cannot be decoded, at any scale.
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   std::string cut = mien::read_file(*data / "london" / "images" / "001_neutral.jpg");
-  const std::size_t sos = jpeg_segment(cut, 0xda);  // FF DA, length (2), count (1), first component id
+  const std::size_t sos = jpeg_segment(cut, 0xda);  // FF DA, length (2), count (1), then id, tables
   REQUIRE(sos != std::string::npos);
-  cut[sos + 5] = 9;
+  cut[sos + 6] = 0x33;  // the first component's DC and AC tables
   CHECK(mien::read_image_info(cut, "cut.jpg").width == 675);
   try {
     (void)mien::decode_jpeg_scaled(cut, "cut.jpg", 8);
@@ -135,8 +135,10 @@ TEST_CASE("image preview: a PNG or a broken JPEG has no scaled decode (FileError
   } catch (const mien::FileError& e) {
     const std::string what = e.what();
     CAPTURE(what);
-    CHECK(std::string(e.what()).rfind("cut.jpg: JPEG preview: ", 0) == 0);
+    CHECK(std::string(e.what()).rfind("cut.jpg: JPEG preview: corrupt JPEG (Huffman table 0x03 was not defined)", 0) == 0);
   }
+  CHECK_THROWS_WITH_AS(mien::decode_image(cut, "cut.jpg"), "cut.jpg: corrupt JPEG (Huffman table 0x03 was not defined)",
+                       mien::FileError);
 }
 
 TEST_CASE("image preview: decode_image with progress gives the same pixels, a rising fraction to 1, and stops") {

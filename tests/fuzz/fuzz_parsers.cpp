@@ -3,11 +3,10 @@
 #include <filesystem>
 #include <string>
 
-#include <stb_image.h>
-
 #include "mien/annotation.h"
 #include "mien/error.h"
 #include "mien/image.h"
+#include "mien/image_preview.h"
 #include "mien/mesh.h"
 #include "mien/model.h"
 #include "mien/schema.h"
@@ -28,10 +27,13 @@ constexpr long long kMaxFuzzPixels = 4096LL * 4096LL;
 /// names annotation files by relative path gets "cannot open" for them, as on disk.
 fs::path input_name(const std::string& extension) { return fs::path("/mien-fuzz-input") / ("input" + extension); }
 
-bool too_many_pixels(const std::uint8_t* data, std::size_t size) {
-  int w = 0, h = 0, c = 0;
-  if (size > 0x7fffffff || !stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &c)) return false;
-  return static_cast<long long>(w) * h > kMaxFuzzPixels;
+bool too_many_pixels(const std::string& bytes) {
+  try {
+    const ImageInfo info = read_image_info(bytes, "header");
+    return static_cast<long long>(info.width) * info.height > kMaxFuzzPixels;
+  } catch (const mien::Error&) {
+    return false;  // decode_image refuses it the same way
+  }
 }
 
 }  // namespace
@@ -68,7 +70,7 @@ bool run_parser(const std::string& name, const std::uint8_t* data, std::size_t s
     } else if (name == "triangles") {
       (void)parse_triangles(text, input_name(".txt").string(), 40);
     } else if (name == "png" || name == "jpeg") {
-      if (too_many_pixels(data, size)) return true;
+      if (too_many_pixels(text)) return true;
       (void)decode_image(text, input_name(name == "png" ? ".png" : ".jpg").string());
     } else if (name == "schema") {
       (void)Schema::parse(text, input_name(".json").string());

@@ -1,5 +1,6 @@
 #pragma once
-// 8-bit images and their I/O (stb_image in, stb_image_write out).
+// 8-bit images and their I/O: PNG in by stb_image, JPEG in by libjpeg-turbo
+// (core/src/jpeg_decoder.h says why), PNG out by stb_image_write.
 
 #include <cstdint>
 #include <filesystem>
@@ -41,14 +42,15 @@ Image load_image(const std::filesystem::path& path, int channels = 0);
 /// `name` is the file named in messages.
 Image decode_image(const std::string& bytes, const std::string& name, int channels = 0);
 
-/// Told the fraction (0..1) of the file read so far; returns false to stop the decode.
-using DecodeProgress = std::function<bool(double fraction_read)>;
-/// decode_image (the same decoder, the same pixels) that reports how much of the file it
-/// has read, every 1/64 of it and at the end (1). A baseline JPEG is decoded as it is
-/// read, so the fraction follows the work; a PNG is read whole before it is inflated, so
-/// most of its work comes after the fraction reaches 1. When `progress` returns false
-/// the reads stop and FileError "<name>: decoding cancelled" is thrown (a JPEG decoder
-/// may first run to the end of the picture on zeros).
+/// Told the fraction (0..1) done so far; returns false to stop the decode.
+using DecodeProgress = std::function<bool(double fraction_done)>;
+/// decode_image (the same decoder, the same pixels) that reports its progress about
+/// every 1/64 and at the end (1). For a JPEG the fraction is of libjpeg's passes over
+/// the picture (one for a baseline JPEG; reading the scans, then the output, for a
+/// progressive one), so it follows the work. For a PNG it is the fraction of the file
+/// read: a PNG is read whole before it is inflated, so most of its work comes after
+/// 0.99. When `progress` returns false FileError "<name>: decoding cancelled" is thrown
+/// (a JPEG stops at once; the PNG decoder may first run to the end on zeros).
 Image decode_image(const std::string& bytes, const std::string& name, int channels, const DecodeProgress& progress);
 
 /// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
@@ -57,7 +59,8 @@ Image decode_image(const std::string& bytes, const std::string& name, int channe
 void save_png(const std::filesystem::path& path, const Image& image);
 
 /// Converts between channel counts (grey <-> RGB <-> RGBA; alpha 255 when added; colour
-/// to grey by BT.601 luma (77 R + 150 G + 29 B) >> 8, as stb_image does on loading).
+/// to grey by BT.601 luma (77 R + 150 G + 29 B) >> 8, as stb_image does on loading a
+/// colour PNG as grey; a colour JPEG loaded as grey is its own luma channel, Y).
 Image convert_channels(const Image& image, int channels);
 
 }  // namespace mien

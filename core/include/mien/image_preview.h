@@ -2,10 +2,11 @@
 // A very large photo's first look, before its full decode: the header (size, kind) and,
 // for a JPEG, a copy decoded at 1/2, 1/4 or 1/8 of each side by libjpeg-turbo's DCT
 // scaling. That decoder runs the inverse DCT on only the low-frequency coefficients of
-// each 8x8 block, so a 64-megapixel JPEG's 1/8 copy takes a quarter second where the
-// full decode (stb_image, load_image) takes 4-6 s here. The copy is for showing while
-// the full photo loads: its pixels come from another decoder and differ from
-// load_image's by a few grey levels; anything saved or exported uses load_image's.
+// each 8x8 block: on a 64-megapixel JPEG (30 MB, bench/core_image.cpp) the 1/8 copy
+// takes 0.27 s here and the full decode (load_image, the same library) 1.1 s; stb_image,
+// which decoded JPEGs before, took 4-6 s. The copy is for showing while the full photo
+// loads: its fast inverse DCT and plain colour upsampling differ from load_image's by
+// a few grey levels; anything saved or exported uses load_image's.
 //
 // PNG has no such shortcut: its rows are one deflate stream and each row's filter
 // depends on the row above, so a PNG is decoded in full whatever is kept of it.
