@@ -248,6 +248,12 @@ void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
     ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f",
                         ImGuiSliderFlags_AlwaysClamp);
+    // A typed value outside the range is clamped when entered: say so while typing,
+    // so that a 2 that comes back as 1 is no surprise.
+    if (ImGui::IsItemActive() && ImGui::GetIO().WantTextInput)
+      ImGui::SetTooltip("%s: %.2f to %.2f; a value outside is set to the nearest end", name.c_str(), lo, hi);
+    else if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Drag, or Ctrl+click to type a value (%.2f to %.2f)", lo, hi);
     s.edit.mix = clamp_emotion(s.edit.mix);
     undo_guard(app, "slider " + name, [&](Editable& e) { e.mix[i] = before; });
     app.layout.item(layout_prefix + name);

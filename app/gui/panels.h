@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "gui/image_panel.h"
+#include "gui/sample_summary.h"
 #include "mien/model.h"
 #include "mien/types.h"
 
@@ -47,6 +48,7 @@ struct TrainPanel {
   float sigma = 1.0f;
   bool average_duplicates = true;
   std::string last_error;
+  SampleSummaryCache sample_summary;  ///< the sigma range and duplicate groups, kept between frames
   /// Trains on the open set; `kind` overrides the chosen kind when non-empty.
   /// Problems are shown as messages.
   void train(App& app, const std::string& kind);

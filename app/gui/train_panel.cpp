@@ -22,18 +22,12 @@ namespace {
 const ImVec4 kGood(0.4f, 1.0f, 0.5f, 1.0f);
 const ImVec4 kBad(1.0f, 0.55f, 0.4f, 1.0f);
 
-/// Min/max distance between the distinct emotion vectors of the samples (the paper's
-/// range for sigma), or nothing for fewer than two distinct inputs.
-std::optional<std::pair<double, double>> sample_distance_range(const std::vector<TrainingSample>& samples) {
-  std::vector<EmotionVector> distinct;
-  for (const auto& s : samples)
-    if (std::find(distinct.begin(), distinct.end(), s.emotion) == distinct.end()) distinct.push_back(s.emotion);
-  if (distinct.size() < 2) return std::nullopt;
-  Eigen::MatrixXd inputs(static_cast<Eigen::Index>(distinct.size()), static_cast<Eigen::Index>(kEmotionCount));
-  for (std::size_t i = 0; i < distinct.size(); ++i)
-    for (std::size_t k = 0; k < kEmotionCount; ++k)
-      inputs(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = distinct[i][k];
-  return input_distance_range(inputs);
+/// Coloured text that wraps at the panel's edge (a side panel is narrow, and a problem
+/// cut off mid-sentence tells the user nothing).
+void wrapped_colored(const ImVec4& colour, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
 }
 
 void completeness(const Annotation& a, std::size_t needed) {
@@ -120,7 +114,7 @@ void TrainPanel::draw_side(App& app) {
                       s.training_dirty() ? "  *unsaved*" : "");
   std::size_t photos = 0;
   for (const Subject& subject : set.subjects) photos += subject.expressive.size();
-  ImGui::Text("%zu subjects, %zu expressive photos, %zu derived samples", set.subjects.size(), photos, set.samples.size());
+  ImGui::TextWrapped("%zu subjects, %zu expressive photos, %zu derived samples", set.subjects.size(), photos, set.samples.size());
   if (ImGui::Button("Save training set")) app.commands.run(s.training_doc.path.empty() ? "train.save-as" : "file.save");
   ImGui::SameLine();
   if (ImGui::Button("Save as...")) app.commands.run("train.save-as");
@@ -155,25 +149,25 @@ void TrainPanel::draw_side(App& app) {
   ImGui::BeginDisabled(automatic_sigma);
   ImGui::SliderFloat("sigma", &sigma, 0.05f, 3.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
   ImGui::EndDisabled();
-  if (auto range = sample_distance_range(samples))
+  const SampleSummary& summary = sample_summary.get(samples);
+  if (const auto& range = summary.distance_range)
     ImGui::TextWrapped("Paper: pick sigma between the min and max distance between inputs: %.3f .. %.3f", range->first,
                        range->second);
   if (auto paper = paper_sigma(kind)) ImGui::TextDisabled("paper's value for %s: %.2f", kind.c_str(), *paper);
   // Photos with one label (three subjects' smiles, all happy=1): averaged into one
   // sample, or refused when unticked (an interpolating model has one output per input).
   ImGui::Checkbox("average photos with the same label", &average_duplicates);
-  const std::vector<DuplicateGroup> duplicates = find_duplicate_samples(samples);
   std::string averaged;
-  for (const DuplicateGroup& g : duplicates) {
+  for (const DuplicateGroup& g : summary.duplicates) {
     const std::string line = describe_averaging(g);
     averaged += (averaged.empty() ? "" : "\n") + line;
     if (average_duplicates) ImGui::TextWrapped("%s", line.c_str());
-    else ImGui::TextColored(kBad, "%s", ("refused: " + line.substr(0, line.find(" averaged")) + " (one input, several outputs)").c_str());
+    else wrapped_colored(kBad, "refused: " + line.substr(0, line.find(" averaged")) + " (one input, several outputs)");
   }
   app.layout.text("train.averaged", average_duplicates ? averaged : std::string());
   ImGui::Text("%zu usable samples", samples.size());
   app.layout.value("train.usable", static_cast<double>(samples.size()));
-  if (!sample_problem.empty()) ImGui::TextColored(kBad, "%s", sample_problem.c_str());
+  if (!sample_problem.empty()) wrapped_colored(kBad, sample_problem);
   if (ImGui::Button("Train", ImVec2(120, 0))) train(app, "");
   app.layout.item("train.run");
   ImGui::SameLine();
@@ -189,7 +183,7 @@ void TrainPanel::draw_side(App& app) {
   }
 
   section("Current model");
-  ImGui::Text("%s", s.model.model ? s.model.label.c_str() : "(none)");
+  ImGui::TextWrapped("%s", s.model.model ? s.model.label.c_str() : "(none)");
   if (s.model.report) {
     const TrainReport& r = *s.model.report;
     ImGui::Text("samples        %zu", s.model.samples);
