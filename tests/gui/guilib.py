@@ -336,7 +336,7 @@ def main(script, inner, tools=("xvfb-run", "xdotool", "import", "convert"), wind
         if shutil.which(tool) is None:
             skip(tool + " is not installed (Debian: xvfb, xdotool, imagemagick)")
     if "--inner" in sys.argv:
-        inner(mien, assets)
+        run_inner_recording_rc(inner, mien, assets)
         return
     cmd = ["xvfb-run", "-a", "-s", "-screen 0 %dx%dx24" % window, sys.executable, os.path.abspath(script), "--inner"]
     if private_mounts and os.geteuid() == 0 and shutil.which("unshare"):
@@ -349,5 +349,36 @@ def main(script, inner, tools=("xvfb-run", "xdotool", "import", "convert"), wind
             cmd = ["unshare", "-m", "--propagation", "private"] + cmd
         else:
             print("note: no private mount namespace here (unshare failed); mounts are undone by the test")
-    r = subprocess.run(cmd, env=dict(os.environ, MIEN=mien, MIEN_ASSETS=assets))
+    with tempfile.NamedTemporaryFile(prefix="mien-gui-rc-", delete=False) as f:
+        rc_file = f.name
+    try:
+        r = subprocess.run(cmd, env=dict(os.environ, MIEN=mien, MIEN_ASSETS=assets, MIEN_GUI_RC_FILE=rc_file))
+        with open(rc_file) as f:
+            recorded = f.read().strip()
+    finally:
+        os.unlink(rc_file)
+    if recorded and int(recorded) != r.returncode:
+        # xvfb-run exits 5 when it cannot remove its temporary directory after the test
+        # ("problem while cleaning up temporary directory", seen on a loaded machine):
+        # that says nothing about the test, whose own result was recorded.
+        print("note: xvfb-run exited %d after the test exited %d; the test's result stands" % (r.returncode, int(recorded)))
+        sys.exit(int(recorded))
     sys.exit(r.returncode)
+
+
+def run_inner_recording_rc(inner, mien, assets):
+    """Runs the test under Xvfb and writes its exit code where main() reads it, so that
+    xvfb-run's own exit code (its cleanup) cannot replace the test's. Killed by a signal,
+    nothing is written and xvfb-run's code is the result."""
+    code = 1
+    try:
+        inner(mien, assets)
+        code = 0
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        raise
+    finally:
+        rc_file = os.environ.get("MIEN_GUI_RC_FILE")
+        if rc_file:
+            with open(rc_file, "w") as f:
+                f.write("%d\n" % code)
