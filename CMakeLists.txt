@@ -46,7 +46,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-# libjpeg-turbo (Debian libjpeg62-turbo-dev): the scaled JPEG decode of a large photo's preview (image_preview.h).
+# libjpeg-turbo (Debian libjpeg62-turbo-dev): every JPEG, full and scaled (core/src/jpeg_decoder.h says why not stb_image).
 find_package(JPEG REQUIRED)
 
 # Where the executables find assets/ and shaders/ when run from the build tree.
