@@ -39,6 +39,20 @@ struct ErrorManager {
 
 void no_output(j_common_ptr) {}  // warnings (e.g. "extraneous bytes before marker") are not printed
 
+/// Errors longjmp to err.jump with their message, warnings are dropped. Set before the
+/// setjmp, so that a jump finds cinfo.err in place.
+void report_errors_to(jpeg_decompress_struct& cinfo, ErrorManager& err) {
+  cinfo.err = jpeg_std_error(&err.pub);
+  err.pub.error_exit = on_error;
+  err.pub.output_message = no_output;
+}
+
+/// The decompressor, reading `bytes` from memory (after the setjmp: it can fail).
+void open_reader(jpeg_decompress_struct& cinfo, const std::string& bytes) {
+  jpeg_create_decompress(&cinfo);
+  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
+}
+
 /// What the progress monitor needs. `thrown` catches an exception from the caller's
 /// progress function: it is rethrown once libjpeg has been cleaned up, never unwound
 /// through libjpeg's C frames.
@@ -118,16 +132,12 @@ struct Job {
 /// (err says which); out is filled on true.
 bool run(Job& job, ErrorManager& err, ProgressManager& pm) {
   jpeg_decompress_struct cinfo{};
-  cinfo.err = jpeg_std_error(&err.pub);
-  err.pub.error_exit = on_error;
-  err.pub.output_message = no_output;
+  report_errors_to(cinfo, err);
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
     return false;
   }
-  jpeg_create_decompress(&cinfo);
-  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(job.bytes->data()),
-               static_cast<unsigned long>(job.bytes->size()));
+  open_reader(cinfo, *job.bytes);
   pm.pub.progress_monitor = on_progress;
   cinfo.progress = &pm.pub;
   jpeg_read_header(&cinfo, TRUE);
@@ -169,15 +179,12 @@ bool run(Job& job, ErrorManager& err, ProgressManager& pm) {
 Header read_header(const std::string& bytes, const std::string& where) {
   ErrorManager err{};
   jpeg_decompress_struct cinfo{};
-  cinfo.err = jpeg_std_error(&err.pub);
-  err.pub.error_exit = on_error;
-  err.pub.output_message = no_output;
+  report_errors_to(cinfo, err);
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
     throw FileError(where, std::string("unreadable JPEG header (") + err.message + ")");
   }
-  jpeg_create_decompress(&cinfo);
-  jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
+  open_reader(cinfo, bytes);
   jpeg_read_header(&cinfo, TRUE);
   Header h;
   h.width = static_cast<int>(cinfo.image_width);
