@@ -91,6 +91,11 @@ int run_app(const std::vector<std::string>& args) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // layout is fixed by the app, not remembered
     ImGui::StyleColorsDark();
+    // The dark style "dims" behind a dialog with a light grey at 35%, which on a bright
+    // photo changes nearly nothing: the dialog seemed to float over a live face. A real
+    // dim, and a dialog that the photo does not show through.
+    ImGui::GetStyle().Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.55f);
+    ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w = 1.0f;
     add_teach_fonts();  // the app's font stays first; the Teach page pushes its own
     glfwSetKeyCallback(window, on_key);
     imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(window, true);
