@@ -306,7 +306,10 @@ void AnnotatePanel::draw_main(App& app, ImVec2 size) {
   }
 
   try {
-    app.live.ensure_source(app.warp_renderer(), s.face);
+    {
+      PhaseTimer timer(app.phases.upload_ms);
+      app.live.ensure_source(app.warp_renderer(), s.face);
+    }
     image.compose([&](const gl::ViewTransform& t) {
       if (app.live.can_draw_source(s.face))  // not while the photo's first texture goes up
         app.warp_renderer().draw_source(app.live.texture_view(t), image.view.scale * static_cast<float>(app.live.display_factor()) < 1.0f);

@@ -3,6 +3,7 @@
 #include "gui/app.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -229,7 +230,11 @@ bool App::busy() const {
 
 void App::begin_frame(double t) {
   now = t;
-  poll_jobs();
+  ui_start_ = std::chrono::steady_clock::now();
+  {
+    PhaseTimer timer(phases.jobs_ms);
+    poll_jobs();
+  }
   run_pending_script();
   frame_start_training_revision_ = state.edit.training_revision;
   if (state.mix.playing) {
@@ -308,7 +313,21 @@ void App::update_stats() {
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
     const double window_cpu = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9 -
                               job.workers_cpu_seconds();
-    FrameLog::Frame f;
+    timespec ui{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ui);
+    const double ui_cpu = static_cast<double>(ui.tv_sec) + static_cast<double>(ui.tv_nsec) * 1e-9;
+    FrameLog::Frame f = phases;
+    f.ui_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start_).count();
+    f.ui_cpu_ms = last_ui_cpu_ < 0 ? 0.0 : (ui_cpu - last_ui_cpu_) * 1000.0;
+    last_ui_cpu_ = ui_cpu;
+    double run_s = 0.0, delay_s = 0.0;
+    FrameLog::thread_schedstat(run_s, delay_s);
+    f.ui_queued_ms = last_ui_delay_ < 0 ? 0.0 : (delay_s - last_ui_delay_) * 1000.0;
+    last_ui_delay_ = delay_s;
+    f.gl_queued_ms = frame_log_->gl_threads_queued_ms();
+    timespec mono{};
+    clock_gettime(CLOCK_MONOTONIC, &mono);
+    f.time_s = static_cast<double>(mono.tv_sec) + static_cast<double>(mono.tv_nsec) * 1e-9;
     f.index = frame_index_;
     f.interval_ms = state.stats.last_frame_ms;
     f.job_running = job.running();
@@ -318,6 +337,7 @@ void App::update_stats() {
     last_window_cpu_ = window_cpu;
     frame_log_->add(f, now);
   }
+  phases = FrameLog::Frame{};
 }
 
 void App::note_frame_cost(double ms) {

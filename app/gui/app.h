@@ -195,6 +195,10 @@ class App {
   bool auto_place_when_loaded = false;
   /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
   bool unsaved_prompt = false;
+  /// Where this frame's time went (ms), for the frame log's phase columns: the window
+  /// loop and the panels add to it (PhaseTimer, frame_log.h); end_frame logs and clears
+  /// it. render and swap come after end_frame, so the loop hands them to the next frame.
+  FrameLog::Frame phases;
 
  private:
   void register_commands();  // app_commands.cpp
@@ -224,6 +228,9 @@ class App {
   bool exit_now_ = false;
   double last_frame_time_ = 0.0;
   double last_window_cpu_ = -1.0;  ///< the frame log's CPU clock at the last frame (seconds; -1 none yet)
+  double last_ui_cpu_ = -1.0;      ///< the UI thread's own CPU clock then (seconds)
+  double last_ui_delay_ = -1.0;    ///< its schedstat run delay then (seconds)
+  std::chrono::steady_clock::time_point ui_start_{};  ///< begin_frame's clock, for the frame log's ui column
   std::unique_ptr<FrameLog> frame_log_;
   QueueStateFile queue_states_;  ///< the queue's auto-placed / reviewed states on disk
   /// "Save all" in the quit question (continue_saving_to_quit): the document being saved.

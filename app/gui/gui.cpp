@@ -112,9 +112,15 @@ int run_app(const std::vector<std::string>& args) {
       glfwSetWindowCloseCallback(window, on_close);
       std::string title;
       int idle_frames = 0;
+      double render_ms = 0.0, swap_ms = 0.0;  // the frame before's, for the frame log (frame_log.h)
       while (!app.should_exit()) {
+        app.phases.render_ms = render_ms;
+        app.phases.swap_ms = swap_ms;
         // Keep drawing a few frames after the last event so ImGui settles (hover,
         // popups), then sleep until something happens.
+        // The frame log's events column: this wait and the backends' new frame below
+        // (which ask the X server for the cursor and the window's size).
+        PhaseTimer events_timer(app.phases.events_ms);
         if (app.busy() || ImGui::IsAnyMouseDown() || idle_frames < 3) glfwPollEvents();
         else glfwWaitEventsTimeout(0.5);
         if (!g_dropped.empty()) {
@@ -126,12 +132,15 @@ int run_app(const std::vector<std::string>& args) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        events_timer.stop();
         const ImGuiIO& io = ImGui::GetIO();
         const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
                            ImGui::IsAnyMouseDown() || io.InputQueueCharacters.Size > 0;
         idle_frames = input ? 0 : idle_frames + 1;
         draw_frame(app, glfwGetTime());
         if (app.had_keys()) idle_frames = 0;  // a key's effect (a popup) is drawn at once
+        render_ms = swap_ms = 0.0;
+        PhaseTimer render_timer(render_ms);
         ImGui::Render();
         int fb_w = 0, fb_h = 0;
         glfwGetFramebufferSize(window, &fb_w, &fb_h);
@@ -140,7 +149,11 @@ int run_app(const std::vector<std::string>& args) {
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         save_screenshot(app, fb_w, fb_h);
-        glfwSwapBuffers(window);
+        render_timer.stop();
+        {
+          PhaseTimer timer(swap_ms);
+          glfwSwapBuffers(window);
+        }
         app.note_frame_cost((glfwGetTime() - frame_start) * 1000.0);
         if (std::string t = app.title(); t != title) {
           glfwSetWindowTitle(window, t.c_str());

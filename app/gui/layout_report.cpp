@@ -6,6 +6,37 @@
 
 namespace mien::gui {
 
+LayoutReport::LayoutReport(std::string path) : path_(std::move(path)) {
+  if (enabled()) writer_ = std::thread([this] { write_loop(); });
+}
+
+LayoutReport::~LayoutReport() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
+  writer_.join();
+}
+
+void LayoutReport::write_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stop_ || !pending_.empty(); });
+    if (pending_.empty()) return;  // stopping, nothing left to write
+    std::string out = std::move(pending_);
+    pending_.clear();
+    lock.unlock();
+    try {
+      write_file_atomically(path_, out);
+    } catch (const std::exception&) {
+      // A reader holding the file open is no reason to stop: the next report retries.
+    }
+    lock.lock();
+  }
+}
+
 void LayoutReport::view(const std::string& name, const ImageView& v) {
   if (enabled()) views_[name] = v;
 }
@@ -50,12 +81,13 @@ void LayoutReport::end_frame(int window_w, int window_h) {
   texts_.clear();
   labels_.clear();
   if (out == last_written_) return;
-  try {
-    write_file_atomically(path_, out);
-    last_written_ = std::move(out);
-  } catch (const std::exception&) {
-    // A reader holding the file open is no reason to stop: retried next frame.
+  last_written_ = out;
+  {
+    // Only the newest report matters: one the writer has not reached yet is replaced.
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = std::move(out);
   }
+  wake_.notify_one();
 }
 
 }  // namespace mien::gui

@@ -3,10 +3,17 @@
 // the same as X11 window coordinates for xdotool): each image view's mapping from
 // image pixels to the window, and the rectangles of named widgets. Scripts and the GUI
 // test compute their clicks from it and then drive the real UI; nothing in the app
-// behaves differently when it is on. Rewritten (atomically) only when it changes.
+// behaves differently when it is on. Rewritten (atomically) only when it changes, by a
+// writer thread: an atomic write is an fsync and a rename, which on this machine's disk
+// kept the UI thread waiting 10-50 ms in a frame whose progress text had changed, a
+// cost the app does not have without the report (found by the large-photo test's frame
+// log and perf sched_switch stacks).
 
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <imgui.h>
@@ -17,7 +24,10 @@ namespace mien::gui {
 
 class LayoutReport {
  public:
-  explicit LayoutReport(std::string path = {}) : path_(std::move(path)) {}
+  explicit LayoutReport(std::string path = {});
+  ~LayoutReport();  ///< writes what is still pending, then stops the writer
+  LayoutReport(const LayoutReport&) = delete;
+  LayoutReport& operator=(const LayoutReport&) = delete;
   bool enabled() const { return !path_.empty(); }
 
   /// Records an image view by name ("annotate", "neutral", "synthesized", "teach").
@@ -44,7 +54,14 @@ class LayoutReport {
   std::map<std::string, std::string> texts_;
   struct Label { std::string text; float w, h; Rect box; };
   std::vector<Label> labels_;
-  std::string last_written_;
+  std::string last_written_;  ///< the last report handed to the writer
+
+  void write_loop();
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string pending_;       ///< the newest report not yet written (empty: none)
+  bool stop_ = false;
+  std::thread writer_;
 };
 
 }  // namespace mien::gui

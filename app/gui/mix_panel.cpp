@@ -154,7 +154,10 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
     neutral.view.navigate(neutral_hovered);
     app.layout.view("neutral", neutral.view);
     try {
-      app.live.ensure_source(app.warp_renderer(), face);
+      {
+        PhaseTimer timer(app.phases.upload_ms);
+        app.live.ensure_source(app.warp_renderer(), face);
+      }
       neutral.compose([&](const gl::ViewTransform& t) {
         if (app.live.can_draw_source(face))  // not while the photo's first texture goes up
           app.warp_renderer().draw_source(app.live.texture_view(t), neutral.view.scale < 1.0f);
