@@ -225,7 +225,7 @@ void App::on_close_requested() {
 }
 
 bool App::busy() const {
-  return job.running() || state.mix.playing || unsaved_prompt || saving_to_quit_ || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || script_wait_frames_ > 0 || script_waits_for_job_ || frame_index_ < 5 || !screenshot_path_.empty();
+  return job.running() || live.uploading() || state.mix.playing || unsaved_prompt || saving_to_quit_ || (state.view == View::teach && teach_panel.busy(now)) || !script_.empty() || script_wait_frames_ > 0 || script_waits_for_job_ || frame_index_ < 5 || !screenshot_path_.empty();
 }
 
 void App::begin_frame(double t) {

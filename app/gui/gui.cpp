@@ -19,6 +19,7 @@
 #include "gui/app.h"
 #include "gui/chrome.h"
 #include "gui/teach_fonts.h"
+#include "gui/warm_memory.h"
 #include "mien/error.h"
 
 namespace mien::gui {
@@ -70,6 +71,7 @@ int run_app(const std::vector<std::string>& args) {
     std::printf("%s", app_usage().c_str());
     return 0;
   }
+  WarmMemory::keep_freed_blocks();  // before the GL driver allocates (warm_memory.h)
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) throw Error("cannot start the desktop app (no display?). Headless commands: mien --help");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);

@@ -2,12 +2,20 @@
 
 #include <chrono>
 
+#include "gui/photo_preview.h"
 #include "mien/error.h"
 #include "mien/point_checks.h"
 
 namespace mien::gui {
 
 void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face) {
+  if (image_revision_ == face.image_revision && face.loading()) {
+    // The preview is up and the photo decodes: warm the memory of its display copy's
+    // textures now, so they are allocated without page faults when it lands.
+    const PixelSize d = reduced_size(face.loading_width, face.loading_height);
+    if (d.width * d.height > kWholeUploadPixels) warm_.warm(WarmMemory::texture_bytes(d.width, d.height), 2, kWarmBudgetMs);
+    return;
+  }
   if (image_revision_ == face.image_revision || !face.has_image()) return;
   const Image& shown = face.shown();
   const int factor = face.display.empty() ? 1 : face.display_factor;
@@ -22,6 +30,10 @@ void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& fac
   // megapixel or four): the frame stays short, and until the last band the renderer
   // keeps the previous texture, which is still drawn when it is this photo's preview.
   if (staging_revision_ != face.image_revision || !renderer.source_pending()) {
+    // Two textures (the source and the warp's target) of this size, warm first.
+    uploading_ = true;
+    if (!warm_.warm(WarmMemory::texture_bytes(shown.width, shown.height), 2, kWarmBudgetMs)) return;
+    warm_.release();  // the driver's two allocations below take these pages
     renderer.begin_source(shown);
     staging_revision_ = face.image_revision;
   }
@@ -32,6 +44,7 @@ void LiveWarp::ensure_source(gl::WarpRenderer& renderer, const FaceDocument& fac
 }
 
 void LiveWarp::adopt(const FaceDocument& face, int factor) {
+  uploading_ = false;
   mesh_valid_ = false;
   valid_ = false;
   image_revision_ = face.image_revision;

@@ -10,6 +10,7 @@
 
 #include "gl/warp_renderer.h"
 #include "gui/app_state.h"
+#include "gui/warm_memory.h"
 #include "mien/mesh.h"
 #include "mien/synthesis.h"
 
@@ -25,7 +26,10 @@ class LiveWarp {
 
   /// Uploads the face's photo when it changed since the last call (gl::GlUnavailable or
   /// gl::GlFailure on failure: the only call here that throws). Above kWholeUploadPixels
-  /// it goes up in bands, about kUploadBudgetMs a frame, over several calls.
+  /// it goes up in steps over several calls: first the memory its textures will take is
+  /// faulted in (warm_memory.h, kWarmBudgetMs a frame; while a large photo's preview is
+  /// shown this is done for the display copy to come), then bands of rows, about
+  /// kUploadBudgetMs a frame, then the target texture, each step in a frame of its own.
   void ensure_source(gl::WarpRenderer& renderer, const FaceDocument& face);
   bool has_source(const FaceDocument& face) const { return face.has_image() && image_revision_ == face.image_revision; }
   /// The renderer's texture may be drawn for `face`: its own, or its preview's while
@@ -33,9 +37,14 @@ class LiveWarp {
   /// describe the preview, so the photo is drawn in the same place).
   bool can_draw_source(const FaceDocument& face) const;
 
+  /// True from the first step of an upload in steps to its last: the window keeps drawing
+  /// frames meanwhile instead of waiting for events (App::busy).
+  bool uploading() const { return uploading_; }
+
   /// Sources up to this many pixels are uploaded in one call (a 675x675 London photo).
   static constexpr int kWholeUploadPixels = 700 * 700;
   static constexpr double kUploadBudgetMs = 12.0;
+  static constexpr double kWarmBudgetMs = 5.0;
 
   /// The warp mode of the next update; a change rebuilds the rig (and the GL mesh).
   void set_warp_mode(WarpMode mode) {
@@ -55,6 +64,7 @@ class LiveWarp {
     image_revision_ = -1;
     staging_revision_ = -1;
     source_path_.clear();
+    uploading_ = false;
   }
 
   /// In the photo's pixels (also when a large photo is warped in its display copy).
@@ -77,6 +87,8 @@ class LiveWarp {
 
  private:
   void adopt(const FaceDocument& face, int factor);
+  WarmMemory warm_;
+  bool uploading_ = false;
   int image_revision_ = -1;
   int staging_revision_ = -1;            ///< the revision whose texture is going up in bands
   std::filesystem::path source_path_;    ///< the photo the renderer's texture shows

@@ -11,6 +11,13 @@ bool is_large_photo_file(const std::filesystem::path& photo) {
   return !ec && bytes >= kLargePhotoBytes;
 }
 
+PixelSize reduced_size(int width, int height, int max_side) {
+  const int longer = std::max(width, height);
+  if (longer <= max_side) return {width, height};
+  const int f = (longer + max_side - 1) / max_side;
+  return {std::max(1, width / f), std::max(1, height / f)};
+}
+
 Image reduced_copy(const Image& image, int max_side) {
   const int longer = std::max(image.width, image.height);
   if (image.empty() || longer <= max_side) return {};

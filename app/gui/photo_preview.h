@@ -27,4 +27,11 @@ bool is_large_photo_file(const std::filesystem::path& photo);
 /// empty Image when it fits already. Same channel count.
 Image reduced_copy(const Image& image, int max_side = kDisplayMaxSide);
 
+/// The size reduced_copy gives a width x height photo (the photo's own when it fits):
+/// known from the header, before the pixels are decoded.
+struct PixelSize {
+  int width = 0, height = 0;
+};
+PixelSize reduced_size(int width, int height, int max_side = kDisplayMaxSide);
+
 }  // namespace mien::gui

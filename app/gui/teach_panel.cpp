@@ -18,6 +18,10 @@ TeachInputs inputs(const App& app) {
   TeachInputs in;
   in.photo = &s.mix_face().image;  // the subject's neutral, as Mix (app_state.h mix_face)
   in.photo_revision = s.mix_face().image_revision;
+  if (!s.mix_face().display.empty()) {  // a very large photo: its display copy is drawn, as in Mix
+    in.texture = &s.mix_face().display;
+    in.texture_factor = s.mix_face().display_factor;
+  }
   in.neutral = &s.mix_points();
   in.model = s.model.model.get();
   in.model_label = s.model.label;
@@ -29,7 +33,7 @@ TeachInputs inputs(const App& app) {
 
 }  // namespace
 
-TeachPanel::TeachPanel() : view(std::make_unique<TeachView>()) {}
+TeachPanel::TeachPanel() : view(std::make_unique<TeachView>()) { view->upload_in_steps = true; }
 TeachPanel::~TeachPanel() = default;
 
 void TeachPanel::register_commands(App& app) {
@@ -59,7 +63,7 @@ void TeachPanel::register_commands(App& app) {
   }, [&app] { return app.state.mix_complete(); }});
 }
 
-bool TeachPanel::busy(double now) const { return view->animating(now); }
+bool TeachPanel::busy(double now) const { return view->animating(now) || view->uploading(); }
 
 void TeachPanel::export_png(App& app, const std::string& path) {
   try {

@@ -11,7 +11,9 @@
 #include "gl/warp_renderer.h"
 #include "gui/layout_report.h"
 #include "gui/teach_charts.h"
+#include "gui/live_warp.h"
 #include "gui/teach_fonts.h"
+#include "gui/warm_memory.h"
 #include "mien/paths.h"
 #include "mien/synthesis.h"
 
@@ -35,32 +37,84 @@ const FaceRig& TeachView::rig(const TeachInputs& in) {
   return rig_;
 }
 
+const FaceRig& TeachView::texture_rig(const TeachInputs& in) {
+  if (!in.texture) return rig(in);
+  const double f = static_cast<double>(in.texture_factor);
+  if (texture_rig_neutral_ != *in.neutral || texture_rig_w_ != in.texture->width || texture_rig_h_ != in.texture->height ||
+      texture_rig_.mesh.vertices.empty()) {
+    Shape scaled = *in.neutral;
+    for (Vec2& p : scaled) p /= f;
+    texture_rig_ = build_face_rig(scaled, in.texture->width, in.texture->height);  // as LiveWarp does for Mix
+    texture_rig_neutral_ = *in.neutral;
+    texture_rig_w_ = in.texture->width;
+    texture_rig_h_ = in.texture->height;
+  }
+  return texture_rig_;
+}
+
+bool TeachView::ensure_texture(const TeachInputs& in) {
+  const Image& tex = in.texture ? *in.texture : *in.photo;
+  if (!uploading_ && uploaded_revision_ == in.photo_revision && uploaded_photo_ == &tex) return true;
+  if (!upload_in_steps || tex.width * tex.height <= LiveWarp::kWholeUploadPixels) {
+    warp_->set_source(tex);
+  } else {
+    // One step a frame, however many panels the step draws.
+    if (uploading_ && last_step_frame_ == ImGui::GetFrameCount()) return false;
+    last_step_frame_ = ImGui::GetFrameCount();
+    // As LiveWarp::ensure_source: warm the two textures' memory, then bands of rows,
+    // then the target, each a frame's step (llvmpipe: 50 ms to allocate a 2000x2000
+    // texture from cold memory, 100-240 ms to upload one whole).
+    if (!uploading_ || uploaded_photo_ != &tex || uploaded_revision_ != in.photo_revision || !warp_->source_pending()) {
+      if (!warm_) warm_ = std::make_unique<WarmMemory>();
+      uploading_ = true;
+      uploaded_photo_ = &tex;
+      uploaded_revision_ = in.photo_revision;
+      if (!warm_->warm(WarmMemory::texture_bytes(tex.width, tex.height), 2, LiveWarp::kWarmBudgetMs)) return false;
+      warm_->release();
+      warp_->begin_source(tex);
+    }
+    if (!warp_->continue_source(tex, LiveWarp::kUploadBudgetMs)) return false;
+  }
+  uploading_ = false;
+  uploaded_revision_ = in.photo_revision;
+  uploaded_photo_ = &tex;
+  for (auto& [name, panel] : panels_) panel.view.fit_pending = true;  // a new photo: fit it
+  return true;
+}
+
 ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec2 min, ImVec2 size,
                              const std::vector<Vec2>* moved, const gl::OverlayScene* scene,
                              const gl::OverlayOptions* options, bool focus_face) {
   if (!warp_) warp_ = std::make_unique<gl::WarpRenderer>();
   if (!overlay_) overlay_ = std::make_unique<gl::OverlayRenderer>();
-  if (uploaded_revision_ != in.photo_revision || uploaded_photo_ != in.photo) {
-    warp_->set_source(*in.photo);
-    uploaded_revision_ = in.photo_revision;
-    uploaded_photo_ = in.photo;
-    for (auto& [name, panel] : panels_) panel.view.fit_pending = true;  // a new photo: fit it
-  }
+  const bool ready = ensure_texture(in);
   const FaceRig& r = rig(in);
-  warp_->set_mesh(r.mesh.vertices, r.mesh.triangles);
-  warp_->set_destination(moved ? *moved : r.mesh.vertices);
-  // The mouth interior as in Mix: an opened mouth shows a cavity and teeth, not lip
-  // skin stretched across the gap. The teach rig is the paper's triangle mesh, whose
-  // first vertices are the FCPs, so the synthesized points can be read off `moved`.
-  ImageLayer mouth;
-  if (moved && r.mesh.landmark_count == r.neutral.size() && moved->size() >= r.neutral.size()) {
-    SynthesizedFace face;
-    face.points.assign(moved->begin(), moved->begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
-    face.moved = *moved;
-    mouth = overlay_layer(*in.photo, r, face);
+  // The page works in the photo's pixels; the renderer in the texture's (a display copy
+  // of a very large photo: its vertices divided by the copy's factor).
+  const double f = in.texture ? static_cast<double>(in.texture_factor) : 1.0;
+  if (ready) {
+    std::vector<Vec2> from = r.mesh.vertices, to = moved ? *moved : r.mesh.vertices;
+    if (f != 1.0) {
+      for (Vec2& p : from) p /= f;
+      for (Vec2& p : to) p /= f;
+    }
+    warp_->set_mesh(from, r.mesh.triangles);
+    warp_->set_destination(to);
+    // The mouth interior as in Mix: an opened mouth shows a cavity and teeth, not lip
+    // skin stretched across the gap. The teach rig is the paper's triangle mesh, whose
+    // first vertices are the FCPs, so the synthesized points can be read off `moved`.
+    ImageLayer mouth;
+    const FaceRig& tr = texture_rig(in);
+    if (moved && r.mesh.landmark_count == r.neutral.size() && moved->size() >= r.neutral.size() &&
+        tr.mesh.vertices.size() == to.size()) {
+      SynthesizedFace face;
+      face.points.assign(to.begin(), to.begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
+      face.moved = to;
+      mouth = overlay_layer(in.texture ? *in.texture : *in.photo, tr, face);
+    }
+    warp_->set_layer(mouth);
+    warp_->render();
   }
-  warp_->set_layer(mouth);
-  warp_->render();
   ImagePanel& panel = panels_[id];
   ImGui::SetCursorScreenPos(min);
   panel.place(("##teach." + id).c_str(), size, in.photo->width, in.photo->height);
@@ -76,7 +130,12 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
     v.fit_pending = false;
   }
   panel.compose([&](const gl::ViewTransform& t) {
-    warp_->draw_result(t, panel.view.scale < 1.0f);
+    // Until the texture is in (a few frames), the panel shows the overlay alone.
+    if (ready) {
+      gl::ViewTransform texels = t;
+      texels.zoom *= f;
+      warp_->draw_result(texels, panel.view.scale * static_cast<float>(f) < 1.0f);
+    }
     if (scene && options) overlay_->draw(*scene, *options, t);
   });
   return panel;
@@ -153,6 +212,10 @@ void TeachView::draw_page(const TeachInputs& in, ImVec2 size, LayoutReport* layo
   if (layout) {
     layout->rect("teach.page", origin, size);
     layout->rect("teach.figure", fig_min, fig_size);
+    // What the photo panels draw (the photo, or its display copy) and whether it is in.
+    const Image* tex = in.texture ? in.texture : in.photo;
+    if (tex) layout->text("teach.texture", std::to_string(tex->width) + "x" + std::to_string(tex->height));
+    layout->value("teach.uploading", uploading_ ? 1 : 0);
   }
   error_.clear();
   if (!in.photo || in.photo->empty() || !in.neutral || in.neutral->size() != in.schema->size()) {

@@ -30,6 +30,7 @@ struct OverlayOptions;
 namespace mien::gui {
 
 class LayoutReport;
+class WarmMemory;
 
 inline constexpr int kTeachSteps = 6;
 
@@ -38,7 +39,12 @@ const char* teach_step_title(int step);
 
 /// What the page shows; nothing here is owned.
 struct TeachInputs {
-  const Image* photo = nullptr;        ///< the neutral photo
+  const Image* photo = nullptr;        ///< the neutral photo (its size and pixels are the page's pixels)
+  /// What the photo panels show and warp: null for `photo` itself, or its reduced display
+  /// copy (photo_preview.h) with `texture_factor` photo pixels per texel, for a photo
+  /// too large to upload (an 8000x8000 photo would be a 256 MB texture).
+  const Image* texture = nullptr;
+  int texture_factor = 1;
   int photo_revision = 0;              ///< changes when the photo's pixels change
   const Shape* neutral = nullptr;      ///< its 30 FCPs, pixels
   const ExpressionModel* model = nullptr;
@@ -82,6 +88,13 @@ class TeachView {
   /// True while step 2's animation plays at `time` (the window must keep redrawing).
   bool animating(double time) const;
 
+  /// The app's window: a texture over LiveWarp::kWholeUploadPixels goes up in steps over
+  /// several frames (warm memory, bands, the target: live_warp.h) and the photo panels
+  /// are empty until it is in. Off (one upload in the frame) for the offscreen page.
+  bool upload_in_steps = false;
+  /// True while a texture is going up in steps (the window must keep drawing frames).
+  bool uploading() const { return uploading_; }
+
   /// Mouse-picked triangle of step 6, or the automatic choice when none was picked.
   int shown_triangle() const { return shown_triangle_; }
 
@@ -98,6 +111,11 @@ class TeachView {
 
   /// The rig of the input face (cached while the face is unchanged).
   const FaceRig& rig(const TeachInputs& in);
+  /// The rig in the texture's pixels (the input rig when there is no display copy), for
+  /// the mouth layer, which is drawn in the texture's pixels.
+  const FaceRig& texture_rig(const TeachInputs& in);
+  /// Uploads the texture when it changed; false while it is still going up in steps.
+  bool ensure_texture(const TeachInputs& in);
   /// Draws the photo (warped to `moved`, or neutral when null) into panel `id` at
   /// [min, min + size) with an overlay; returns the panel (its view maps pixels to screen).
   /// `focus_face` frames the face (its points' box, grown) instead of the whole photo.
@@ -111,6 +129,12 @@ class TeachView {
   std::unique_ptr<gl::OverlayRenderer> overlay_;
   int uploaded_revision_ = -1;
   const Image* uploaded_photo_ = nullptr;
+  bool uploading_ = false;
+  int last_step_frame_ = -1;  ///< ImGui's frame count at the last upload step
+  std::unique_ptr<WarmMemory> warm_;
+  Shape texture_rig_neutral_;
+  int texture_rig_w_ = 0, texture_rig_h_ = 0;
+  FaceRig texture_rig_;
   std::map<std::string, ImagePanel> panels_;
   Shape rig_neutral_;
   int rig_w_ = 0, rig_h_ = 0;
