@@ -310,7 +310,7 @@ void draw_frame(App& app, double now) {
   ImGui::EndChild();
   draw_status_bar(app);
   draw_modals(app);
-  app.dialog.draw();
+  app.dialog.draw(&app.layout);
   ImGui::End();
 
   report_layout(app);

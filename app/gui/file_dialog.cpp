@@ -1,5 +1,7 @@
 #include "gui/file_dialog.h"
 
+#include "gui/layout_report.h"
+
 #include <algorithm>
 #include <cstring>
 
@@ -76,7 +78,7 @@ void FileDialog::choose(const fs::path& p) {
   if (accept) accept(p);
 }
 
-void FileDialog::draw() {
+void FileDialog::draw(LayoutReport* layout) {
   if (!visible_) return;
   if (just_opened_) {
     ImGui::OpenPopup(title_.c_str());
@@ -90,6 +92,10 @@ void FileDialog::draw() {
   if (!ImGui::BeginPopupModal(title_.c_str(), &keep)) {
     visible_ = keep && visible_;
     return;
+  }
+  if (layout) {
+    layout->text("dialog.title", title_);
+    layout->text("dialog.dir", dir_.string());
   }
   if (ImGui::Button("Up")) {
     dir_ = dir_.parent_path();
@@ -142,11 +148,18 @@ void FileDialog::draw() {
   if (mode_ != Mode::folder) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 160);
     ok = ImGui::InputText("##name", name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (layout) {
+      layout->item("dialog.name");
+      layout->text("dialog.name", name_);
+    }
     ImGui::SameLine();
   }
   ok |= ImGui::Button(mode_ == Mode::save ? "Save" : (mode_ == Mode::folder ? "Choose" : "Open"), ImVec2(70, 0));
+  if (layout) layout->item("dialog.ok");
   ImGui::SameLine();
-  if (ImGui::Button("Cancel", ImVec2(70, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  const bool cancel = ImGui::Button("Cancel", ImVec2(70, 0));
+  if (layout) layout->item("dialog.cancel");
+  if (cancel || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
     visible_ = false;
     ImGui::CloseCurrentPopup();
   } else if (ok) {

@@ -9,6 +9,8 @@
 
 namespace mien::gui {
 
+class LayoutReport;
+
 class FileDialog {
  public:
   enum class Mode { open, save, folder };
@@ -18,7 +20,10 @@ class FileDialog {
   /// `suggested` is the file name pre-filled in save mode.
   void open(std::string title, Mode mode, std::vector<std::string> extensions,
             std::filesystem::path start_dir, Accept on_accept, std::string suggested = {});
-  void draw();
+  /// Draws the dialog when open; with `layout`, reports its title (text "dialog.title"),
+  /// the folder shown ("dialog.dir"), the file name field and the buttons (items
+  /// "dialog.name", "dialog.ok", "dialog.cancel") for the GUI tests.
+  void draw(LayoutReport* layout = nullptr);
   bool is_open() const { return visible_; }
   /// What the dialog's own buttons do, without drawing (headless tests): accept `p`, or close.
   void choose(const std::filesystem::path& p);

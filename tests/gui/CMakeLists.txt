@@ -22,6 +22,9 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(queue_folder gui_queue_folder.py 300)
   # Opening an 8000x8000 photo: the window keeps drawing (no frame over 100 ms) and shows progress.
   mien_gui_test(large_photo gui_large_photo.py 300)
+  # The quit question's Save all: the annotation, then a dialog for the training set and
+  # one for the model, then the app quits; Cancel in a dialog stops the quit.
+  mien_gui_test(quit_save_all gui_quit_save_all.py 240)
   # Issue 13: three London smiles labelled happy=1 trained (averaged) and mixed; Mix on
   # the subject's neutral after annotating a smile; crowded-region zoom, labels, point
   # numbers and contours, the status bar and the side panel at 1280x800 and 640x400.
