@@ -25,8 +25,8 @@ and the 30 as the photo lands (its display copy's textures go up in steps: live_
 The figures (mean, p95, max of the intervals; of the intervals less the time the UI
 thread and the GL threads waited for a core, the kernel's run delay; the window's CPU;
 the load average) are printed for every run. Then the app is started again on the same
-photo, annotated, in the Teach view: its panels draw the display copy (checked in a
-screenshot), which goes up in steps, and the same checks hold for the 60 frames after
+photo, annotated, in the Teach view at step 6: its panels draw the display copy (checked
+in a screenshot), which goes up in steps, and the same checks hold for the 60 frames after
 the photo lands. Harness: guilib.py.
 """
 import json
@@ -194,25 +194,29 @@ def teach(mien, assets, work, photo, quiet):
         json.dump({"format": "mien-annotation", "version": 1, "schema": "fcp30", "image": "big.jpg", "placed": 30,
                    "points": points}, f)
     frames = os.path.join(work, "frames-teach.txt")
-    args = [photo, "--view", "teach", "--no-autosave-prompt", "--frame-log", frames, "--exec", "wait-job; wait 120"]
+    args = [photo, "--view", "teach", "--no-autosave-prompt", "--frame-log", frames, "--exec",
+            "wait-job; teach.step 6; wait 120"]  # step 6 (Warp) draws the photo twice, warped by the model
     with guilib.GuiApp(mien, args, work, tag="teach", env=guilib.app_env(work, assets)) as app:
         layout = app.wait("Teach drawing the display copy", lambda l: l["texts"].get("view") == "teach"
-                          and l["texts"].get("teach.texture") == "2000x2000" and l["values"].get("teach.uploading") == 0,
+                          and l["texts"].get("teach.texture") == "2000x2000" and l["values"].get("teach.uploading") == 0
+                          and l["values"].get("teach.step") == 6,
                           timeout=240)
         guilib.wait_for_file("120 frames after the load", frames, timeout=90,
                              predicate=lambda p: frames_after_job(p) >= 120)
         app.mouse_away()
         shot = app.screenshot(os.path.join(work, "teach.png"), settle=0.3)
         app.quit()
-    # The page's figure shows the photo: not one flat colour (an empty panel is).
+    # The page's figure shows the photo: a bright face, not the dark empty panels with
+    # the mesh drawn over them (as while the texture goes up).
     x, y, w, h = (int(v) for v in layout["items"]["teach.figure"])
     rgb = guilib.crop_rgb(shot, x, y, w, h)
     grey = [sum(rgb[i:i + 3]) / 3.0 for i in range(0, len(rgb), 3)]
     mean = sum(grey) / len(grey)
     spread = (sum((g - mean) ** 2 for g in grey) / len(grey)) ** 0.5
     print("Teach on the photo: figure %dx%d, grey mean %.1f, standard deviation %.1f" % (w, h, mean, spread))
-    if spread < 20:
-        fail("Teach's figure is nearly flat (standard deviation %.1f): the photo is not drawn" % spread)
+    if mean < 80 or spread < 20:
+        fail("Teach's figure is dark or flat (grey mean %.1f, standard deviation %.1f): the photo is not drawn"
+             % (mean, spread))
     rows = [[float(x) for x in line.split()] for line in open(frames) if not line.startswith("#")]
     job = [i for i, r in enumerate(rows) if r[JOB] == 1]
     if not job:
