@@ -26,6 +26,7 @@ struct Recipe {
     const char* fcp;
     double share;
     MotionPart part;
+    const char* ref = nullptr;  // MotionPart::up_beyond's reference
   };
   std::vector<Term> terms;
 };
@@ -40,7 +41,12 @@ struct Recipe {
 //   corner (AU12 pulls it up and out, AU15/AU20 down and out): half of the corner's
 //   motion next to it, a quarter higher up, where the upper lip's rise (AU10) lifts it;
 // - the nose wings and the nose base rise with the upper lip (AU9/AU10 lift the alae;
-//   the philtrum shortens rather than the whole upper lip rising to a point);
+//   the philtrum shortens rather than the whole upper lip rising to a point), but only
+//   with the part of its rise beyond the mouth corner's own: a smile (AU12) lifts the
+//   upper lip with the corners and leaves the nose where it is. Measured (observer, all
+//   69 London subjects, happy = 1, main 5ff61b4): with the nose taking the smile's lip
+//   rise, human (FER-2013) called 41% of the smiles happy, 52% without; face-api 91 / 88;
+//   disgust, whose corners do not rise, moves the nose as before (face-api 58 / 58);
 // - the cheeks rise with the mouth corners (AU12 bunches the cheek up, with AU6) and a
 //   little with the upper lip (AU10/AU9 lift the infraorbital cheek), but do not drop
 //   when the corners go down (the cheek's fat does not follow AU15).
@@ -59,7 +65,8 @@ const std::vector<Recipe>& recipes() {
       {"nasolabial.L.upper", "nasolabial", "mouth.L.corner", 0.14, 0.48,
        {{"mouth.L.corner", 0.25, P::all}, {"lip.upper.L", 0.4, P::up}}},
       // FRL 62/67: the nose wing, above the Cupid's bow peak.
-      {"nose.L", "nose", "lip.upper.L", 0.31, 0.685, {{"lip.upper.L", 0.35, P::up}, {"mouth.L.corner", 0.1, P::all}}},
+      {"nose.L", "nose", "lip.upper.L", 0.31, 0.685,
+       {{"lip.upper.L", 0.35, P::up_beyond, "mouth.L.corner"}, {"mouth.L.corner", 0.1, P::all}}},
       // FRL 166/169: the cheek below the lower lid, beside the nose.
       {"cheek.L", "cheek", "eye.L.bottom", 0.195, -0.735,
        {{"mouth.L.corner", 0.35, P::up}, {"lip.upper.L", 0.3, P::up}}},
@@ -67,7 +74,8 @@ const std::vector<Recipe>& recipes() {
       {"cheek.L.outer", "cheek", "eye.L.bottom", 0.56, -0.625,
        {{"mouth.L.corner", 0.25, P::up}, {"lip.upper.L", 0.15, P::up}}},
       // FRL 55: the nose base above the philtrum, 0.48 above the upper lip's top.
-      {"nose.base", "nose", "lip.upper.mid", 0.0, 0.48, {{"lip.upper.mid", 0.25, P::up}}},
+      {"nose.base", "nose", "lip.upper.mid", 0.0, 0.48,
+       {{"lip.upper.mid", 0.125, P::up_beyond, "mouth.L.corner"}, {"lip.upper.mid", 0.125, P::up_beyond, "mouth.R.corner"}}},
   };
   return r;
 }
@@ -106,7 +114,8 @@ std::vector<DerivedPoint> place_derived_points(const Shape& neutral, const Schem
     p.kind = r.kind;
     p.neutral = frame.from_normalized(anchor + Vec2{x, r.up});
     for (const Recipe::Term& t : r.terms)
-      p.terms.push_back({index_of(schema, right ? mirrored(t.fcp) : t.fcp), t.share, t.part});
+      p.terms.push_back({index_of(schema, right ? mirrored(t.fcp) : t.fcp), t.share, t.part,
+                         t.ref ? index_of(schema, right ? mirrored(t.ref) : t.ref) : -1});
     out.push_back(std::move(p));
   };
   const std::vector<Recipe>& all = recipes();
@@ -125,6 +134,12 @@ Vec2 derived_motion(const DerivedPoint& point, const std::vector<Vec2>& moves, V
       case MotionPart::all: d += t.share * m; break;
       case MotionPart::down: d += t.share * std::max(0.0, glm::dot(m, down)) * down; break;
       case MotionPart::up: d += t.share * std::min(0.0, glm::dot(m, down)) * down; break;
+      case MotionPart::up_beyond: {
+        const double rise = std::max(0.0, -glm::dot(m, down));
+        const double ref_rise = t.ref < 0 ? 0.0 : std::max(0.0, -glm::dot(moves[static_cast<std::size_t>(t.ref)], down));
+        d -= t.share * std::max(0.0, rise - ref_rise) * down;
+        break;
+      }
     }
   }
   return d;

@@ -134,6 +134,18 @@ TEST_CASE("derived points: the rule of motion") {
   CHECK(glm::distance(motion(raised, "nose.L"), -3.5 * down) < 1e-9);
   CHECK(glm::distance(motion(raised, "nose.base"), -2.0 * down) < 1e-9);
   CHECK(glm::distance(motion(raised, "cheek.L"), -3.0 * down) < 1e-9);
+  // The nose rises only with the upper lip's rise beyond the corners' own (AU10, not a
+  // smile's AU12): corners 4 px up and the lip's middle 10 px lift the nose base 0.25 of
+  // 6 px; corners rising as much as the lip leave it where it is.
+  Shape lifted = neutral;
+  lifted[fcp("lip.upper.mid")] -= 10.0 * down;
+  lifted[fcp("mouth.L.corner")] -= 4.0 * down;
+  lifted[fcp("mouth.R.corner")] -= 4.0 * down;
+  CHECK(glm::distance(motion(lifted, "nose.base"), -1.5 * down) < 1e-9);
+  Shape smiling = neutral;
+  for (const char* name : {"lip.upper.mid", "lip.upper.L", "mouth.L.corner", "mouth.R.corner"}) smiling[fcp(name)] -= 10.0 * down;
+  CHECK(glm::length(motion(smiling, "nose.base")) < 1e-12);
+  CHECK(glm::distance(motion(smiling, "nose.L"), -1.0 * down) < 1e-9);  // 0.1 of the corner, nothing of the lip
   // Positively homogeneous: twice the FCP motion, twice every derived motion (so the fold
   // limiter's scaling of the FCPs scales them too).
   Shape mixed = neutral, twice = neutral;

@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
 import { ResultCache, sha256 } from './lib/cache.mjs';
-import { EMOTIONS, REFERENCE_CASES, findTop, parseStrengths, synthCases } from './lib/cases.mjs';
+import { EMOTIONS, REFERENCE_CASES, findTop, parseEmotions, parseStrengths, synthCases } from './lib/cases.mjs';
 import { decodeImage } from './lib/images.mjs';
 import { readLondonSet, writeAnnotation } from './lib/london.mjs';
 import { RECOGNISERS, initTf, loadRecognisers, modulesInstalled, toTensor } from './lib/recognisers.mjs';
@@ -30,6 +30,8 @@ const USAGE = `usage: node tools/observer/observe.mjs [options]
   --model FILE         passed to mien synth --model
   --warp MODE          passed to mien synth --warp (triangles|smooth, once mien has it)
   --no-mixtures        skip the paper's five mixtures at (1, 1)
+  --emotions LIST      only these emotions (e.g. happy,fear; default: all six), for
+                       quick loops while tuning one of them
   --recognisers LIST   face-api,human (default: both)
   --detect each|neutral  face-api: detect the face on every image (default), or reuse
                        the box found on the subject's real neutral photo (faster)
@@ -62,6 +64,7 @@ function parseOptions(argv) {
         model: { type: 'string' },
         warp: { type: 'string' },
         'no-mixtures': { type: 'boolean', default: false },
+        emotions: { type: 'string' },
         recognisers: { type: 'string', default: RECOGNISERS.join(',') },
         detect: { type: 'string', default: 'each' },
         backend: { type: 'string', default: 'wasm' },
@@ -126,13 +129,15 @@ async function main(argv) {
   if (o.model && !fs.existsSync(o.model)) throw new Error(`${o.model}: no such file (--model)`);
   const { top, from } = o.top !== undefined ? { top: Number(o.top), from: '--top' } : findTop(o.mien, repoDir);
   let strengths;
+  let emotions = EMOTIONS;
   try {
     strengths = parseStrengths(o.strengths, top);
+    if (o.emotions !== undefined) emotions = parseEmotions(o.emotions);
   } catch (e) {
     throw new UsageError(e.message);
   }
   const subjects = pickSubjects(readLondonSet(o.data), o.subjects);
-  const cases = synthCases(strengths, { mixtures: !o['no-mixtures'] });
+  const cases = synthCases(strengths, { mixtures: !o['no-mixtures'], emotions });
   const allCases = [...REFERENCE_CASES, ...cases];
   const log = o.quiet ? () => {} : (...a) => console.error(...a);
   const t0 = Date.now();
@@ -248,10 +253,10 @@ async function main(argv) {
     strengths.map((s) => `${s}: ${Math.round((meanAtStrength(summary.slice(REFERENCE_CASES.length), cases, s) ?? 0) * 100)}%`).join(', ');
   for (const { name, id, summary } of named) {
     console.log(textTable(`== ${name} (${id}), ${reported.length} subjects ==`, summary));
-    console.log(`mean over the six emotions, as intended, by strength: ${strengthLine(summary)}\n`);
+    console.log(`mean over the emotions, as intended, by strength: ${strengthLine(summary)}\n`);
   }
-  console.log(goalTable(named, allCases, strengths, EMOTIONS) + '\n');
-  if (o.markdown) console.log(goalTable(named, allCases, strengths, EMOTIONS, { markdown: true }) + '\n' + markdownTables(named, allCases));
+  console.log(goalTable(named, allCases, strengths, emotions) + '\n');
+  if (o.markdown) console.log(goalTable(named, allCases, strengths, emotions, { markdown: true }) + '\n' + markdownTables(named, allCases));
   const cacheNote = recognisers.map((r) => `${r.name} ${caches[r.name].hits} cached / ${caches[r.name].misses} judged`).join(', ');
   console.log(`observe: ${reported.length} subjects, ${ran} syntheses (${failures} failed), ${seconds.toFixed(0)} s; ${cacheNote}`);
 

@@ -17,7 +17,9 @@
 //    the spot from that FCP's dlib position (numbers in derived_points.cpp);
 //  - MOVED by a fixed rule of the FCP displacements: a sum of shares of one FCP's motion,
 //    either all of it or only its upward or downward part along the face's vertical
-//    (e.g. the chin takes 0.95 of the lower lip's drop: a jaw that opens carries it).
+//    (e.g. the chin takes 0.95 of the lower lip's drop: a jaw that opens carries it),
+//    or only the part of its rise beyond another FCP's rise (the nose rises with the
+//    upper lip only where the lip rises more than the mouth corners: AU10, not a smile).
 // The rule is positively homogeneous (scaling every FCP motion by s >= 0 scales every
 // derived motion by s) and zero at the neutral face, so the fold limiter's scaling
 // carries over and all sliders at zero still warp nothing. It is not a model output:
@@ -45,6 +47,10 @@ enum class MotionPart {
   all,   ///< the whole displacement vector
   down,  ///< only its component along the face's down direction, when positive
   up,    ///< only its component along the face's up direction, when positive
+  /// only the part of its upward component beyond the upward component of another FCP's
+  /// motion (DerivedTerm::ref), when positive: an upper lip raised above what the mouth
+  /// corners' own rise carries (AU10, not AU12's smile)
+  up_beyond,
 };
 
 /// One term of a derived point's motion: share * part(displacement of FCP `fcp`).
@@ -52,6 +58,7 @@ struct DerivedTerm {
   int fcp = 0;
   double share = 0.0;
   MotionPart part = MotionPart::all;
+  int ref = -1;  ///< MotionPart::up_beyond's reference FCP
 };
 
 struct DerivedPoint {

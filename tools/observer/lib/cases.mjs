@@ -58,16 +58,24 @@ const fmt = (v) => String(+v.toFixed(4));
  * The synthesized cases, each {key, label, emotion (mien's --emotion text), intended
  * (labels that count as recognised), group}.
  */
-export function synthCases(strengths, { mixtures = true, control = true } = {}) {
+export function synthCases(strengths, { mixtures = true, control = true, emotions = EMOTIONS } = {}) {
   const cases = [];
   if (control) cases.push({ key: 'mien-neutral', label: 'mien, all sliders 0', emotion: '', intended: ['neutral'], group: 'control' });
-  for (const e of EMOTIONS)
+  for (const e of emotions)
     for (const s of strengths)
       cases.push({ key: `${e}=${fmt(s)}`, label: `${e}=${fmt(s)}`, emotion: `${e}=${fmt(s)}`, intended: [e], group: 'emotion', emotionName: e, strength: s });
   if (mixtures)
     for (const [a, b] of MIXTURES)
       cases.push({ key: `${a}+${b}`, label: `${a}+${b} (1,1)`, emotion: `${a}=1,${b}=1`, intended: [a, b], group: 'mixture' });
   return cases;
+}
+
+/** "happy,fear" -> ['happy', 'fear'] (in mien's order); an unknown name throws. */
+export function parseEmotions(text) {
+  const names = text.split(',').map((s) => s.trim()).filter((s) => s !== '');
+  for (const n of names) if (!EMOTIONS.includes(n)) throw new Error(`--emotions: unknown '${n}' (known: ${EMOTIONS.join(', ')})`);
+  if (names.length === 0) throw new Error('--emotions: expected one or more emotion names');
+  return EMOTIONS.filter((e) => names.includes(e));
 }
 
 /** The real photos, judged as they are. */
