@@ -48,6 +48,8 @@ find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # libjpeg-turbo (Debian libjpeg62-turbo-dev): every JPEG, full and scaled (core/src/jpeg_decoder.h says why not stb_image).
 find_package(JPEG REQUIRED)
+# libpng (Debian libpng-dev): every PNG read (core/src/png_decoder.h); stb_image_write writes them.
+find_package(PNG REQUIRED)
 
 # Where the executables find assets/ and shaders/ when run from the build tree.
 # At run time MIEN_ASSETS / MIEN_SHADERS override these.

@@ -5,7 +5,7 @@ add_library(mien_core STATIC ${MIEN_CORE_SOURCES})
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json glm::glm
-  PRIVATE PkgConfig::STB JPEG::JPEG Threads::Threads mien_warnings)
+  PRIVATE PkgConfig::STB JPEG::JPEG PNG::PNG Threads::Threads mien_warnings)
 target_compile_definitions(mien_core PRIVATE
   MIEN_DEFAULT_ASSET_DIR="${MIEN_ASSET_DIR}"
   MIEN_DEFAULT_DATA_DIR="${MIEN_SHARED_DATA_DIR}"

@@ -9,8 +9,8 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config          # toolchain
-  libeigen3-dev nlohmann-json3-dev libglm-dev libstb-dev # core: solver, JSON, geometry, images
-  libjpeg62-turbo-dev                                   # core: every JPEG (libjpeg-turbo; PNG is stb_image)
+  libeigen3-dev nlohmann-json3-dev libglm-dev libstb-dev # core: solver, JSON, geometry, PNG writing
+  libjpeg62-turbo-dev libpng-dev                        # core: reading every JPEG and PNG
   libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev python3-glad  # GL, window, UI, loader
   libgl1-mesa-dri libglx-mesa0                          # llvmpipe for windows without a GPU
   libdlib-dev libdlib-data                              # automatic landmarks (dlib 68-point model)

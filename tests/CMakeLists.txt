@@ -21,7 +21,7 @@ target_link_libraries(mien_test_main PUBLIC doctest::doctest)
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(mien_core_tests ${CORE_TEST_SOURCES})
 target_include_directories(mien_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_core_tests PRIVATE mien_core mien_test_main mien_warnings JPEG::JPEG)  # JPEG: test_jpeg_decoder encodes its own files
+target_link_libraries(mien_core_tests PRIVATE mien_core mien_test_main mien_warnings JPEG::JPEG PNG::PNG)  # test_jpeg_decoder and test_png_decoder encode their own files
 target_compile_definitions(mien_core_tests PRIVATE ${MIEN_TEST_DEFINES})
 doctest_discover_tests(mien_core_tests TEST_PREFIX "core: "
   PROPERTIES LABELS core SKIP_REGULAR_EXPRESSION "SKIPPED:"

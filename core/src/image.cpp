@@ -8,13 +8,13 @@
 #include <limits>
 #include <string>
 
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "mien/error.h"
 #include "mien/paths.h"
 #include "mien/assert.h"
 #include "jpeg_decoder.h"
+#include "png_decoder.h"
 
 namespace mien {
 namespace {
@@ -33,9 +33,9 @@ bool is_jpeg(const std::string& bytes) {
   return starts_with(bytes, magic, sizeof magic);
 }
 
-// A cut JPEG should fail with a message that says so. stb_image pads missing scan
-// data with zeros and only fails afterwards, with a generic "expected marker" (seen
-// with Debian 12's libstb). So we check ourselves, up front: a whole JPEG has
+// A cut JPEG should fail with a message that says so. libjpeg pads missing scan data
+// and only warns ("premature end of data segment"), and the picture's lower part comes
+// out grey. So we check ourselves, up front: a whole JPEG has
 // an end-of-image marker (FF D9) after its last start-of-scan (FF DA). Inside scan data
 // FF is always followed by 00 or a restart marker, so a raw byte search is safe; an
 // embedded EXIF thumbnail has its own FF D9, but it comes before the main scans.
@@ -57,8 +57,7 @@ std::uint32_t read_be32(const std::string& bytes, std::size_t at) {
 }
 
 // A PNG's size sits at a fixed place (the IHDR chunk must come first). We read it
-// ourselves because stb_image rejects huge PNG headers with a reason that a later
-// format probe overwrites ("unknown image type"), which would hide the real problem.
+// ourselves, before libpng, so that an absurd size gets the same message as a JPEG's.
 bool png_header_size(const std::string& bytes, std::uint32_t& w, std::uint32_t& h) {
   if (bytes.size() < 24 || bytes.compare(12, 4, "IHDR") != 0) return false;
   w = read_be32(bytes, 16);
@@ -66,10 +65,11 @@ bool png_header_size(const std::string& bytes, std::uint32_t& w, std::uint32_t& 
   return true;
 }
 
-// stb_image checks no PNG checksum, so a file whose pixel data was damaged (a bad
-// sector, a cut download patched up) decodes to a plausible but wrong picture. Every
-// chunk's CRC-32 (over its type and data, as the PNG specification defines it) is
-// checked here, before decoding; a chunk that runs past the end is a truncated file.
+// Every chunk's CRC-32 (over its type and data, as the PNG specification defines it) is
+// checked here, before decoding, so that a damaged file (a bad sector, a cut download
+// patched up) is refused with the chunk named; a chunk that runs past the end is a
+// truncated file. (libpng checks the CRCs too, but drops a bad ancillary chunk with a
+// warning; stb_image, which decoded PNGs before, checked none.)
 std::uint32_t crc32_update(std::uint32_t crc, const unsigned char* data, std::size_t n) {
   static const auto table = [] {
     std::array<std::uint32_t, 256> t{};
@@ -113,11 +113,6 @@ std::string size_problem(std::uint64_t w, std::uint64_t h) {
          std::to_string(kMaxImageSide) + " per side";
 }
 
-std::string stb_reason() {
-  const char* r = stbi_failure_reason();
-  return r ? r : "unknown reason";
-}
-
 void append_bytes(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
@@ -151,18 +146,20 @@ HeaderChecked check_before_decoding(const std::string& bytes, const std::string&
   const bool png = is_png(bytes), jpeg = is_jpeg(bytes);
   if (!png && !jpeg) throw FileError(where, "not a PNG or JPEG file");
 
-  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int size = static_cast<int>(bytes.size());
   // The header first: nothing is allocated for a picture we would refuse.
   if (std::uint32_t pw = 0, ph = 0; png && png_header_size(bytes, pw, ph) &&
                                     (pw > static_cast<std::uint32_t>(kMaxImageSide) ||
                                      ph > static_cast<std::uint32_t>(kMaxImageSide)))
     throw FileError(where, size_problem(pw, ph));
+  if (whole_file && png)
+    if (const std::string problem = png_chunk_problem(bytes); !problem.empty()) throw FileError(where, problem);
   HeaderChecked h;
   h.png = png;
   if (png) {
-    if (!stbi_info_from_memory(data, size, &h.width, &h.height, &h.channels))
-      throw FileError(where, "unreadable image header (" + stb_reason() + ")");
+    const png::Header header = png::read_header(bytes, where);
+    h.width = header.width;
+    h.height = header.height;
+    h.channels = header.channels;
   } else {
     const jpeg::Header header = jpeg::read_header(bytes, where);
     h.width = header.width;
@@ -173,53 +170,8 @@ HeaderChecked check_before_decoding(const std::string& bytes, const std::string&
     throw FileError(where, size_problem(static_cast<std::uint64_t>(h.width), static_cast<std::uint64_t>(h.height)));
   if (!whole_file) return h;
   if (jpeg && !jpeg_is_complete(bytes)) throw FileError(where, "truncated JPEG (no end-of-image marker)");
-  if (png)
-    if (const std::string problem = png_chunk_problem(bytes); !problem.empty()) throw FileError(where, problem);
   return h;
 }
-
-Image take_decoded(stbi_uc* decoded, int w, int h, int got_channels, int channels, const std::string& where) {
-  if (!decoded) throw FileError(where, "corrupt or truncated image (" + stb_reason() + ")");
-  Image image;
-  image.width = w;
-  image.height = h;
-  image.channels = channels == 0 ? got_channels : channels;
-  image.pixels.assign(decoded, decoded + image.stride() * static_cast<std::size_t>(h));
-  stbi_image_free(decoded);
-  return image;
-}
-
-/// stb_image's reader over bytes in memory that reports how far it has read.
-struct ProgressReader {
-  const std::string* bytes = nullptr;
-  std::size_t at = 0;
-  std::size_t next_report = 0;
-  std::size_t report_every = 1;
-  const DecodeProgress* progress = nullptr;
-  bool stopped = false;
-
-  static int read(void* user, char* data, int size) {
-    auto& r = *static_cast<ProgressReader*>(user);
-    if (r.stopped) return 0;
-    const std::size_t n = std::min(static_cast<std::size_t>(std::max(size, 0)), r.bytes->size() - r.at);
-    std::memcpy(data, r.bytes->data() + r.at, n);
-    r.at += n;
-    if (r.at >= r.next_report) {
-      r.next_report = r.at + r.report_every;
-      if (!(*r.progress)(static_cast<double>(r.at) / static_cast<double>(r.bytes->size()))) r.stopped = true;
-    }
-    return static_cast<int>(n);
-  }
-  static void skip(void* user, int n) {
-    auto& r = *static_cast<ProgressReader*>(user);
-    if (n < 0) r.at -= std::min(r.at, static_cast<std::size_t>(-static_cast<long long>(n)));  // stb's "unget"
-    else r.at = std::min(r.bytes->size(), r.at + static_cast<std::size_t>(n));
-  }
-  static int eof(void* user) {
-    const auto& r = *static_cast<ProgressReader*>(user);
-    return r.stopped || r.at >= r.bytes->size() ? 1 : 0;
-  }
-};
 
 }  // namespace
 
@@ -231,33 +183,13 @@ Image decode_image(const std::string& bytes, const std::string& where, int chann
   MIEN_ASSERT(channels >= 0 && channels <= 4, "decode_image: channels 0 (the file's) to 4");
   const HeaderChecked header = check_before_decoding(bytes, where, true);
   Image image;
-  if (!header.png) {
+  if (header.png) {
+    image = png::decode(bytes, where, channels, &progress);
+  } else {
     jpeg::DecodeOptions options;
     options.channels = channels;
     options.progress = &progress;
     image = jpeg::decode(bytes, where, options);
-  } else if (!progress) {
-    int got_w = 0, got_h = 0, got_channels = 0;
-    stbi_uc* decoded = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                                             static_cast<int>(bytes.size()), &got_w, &got_h, &got_channels, channels);
-    return take_decoded(decoded, got_w, got_h, got_channels, channels, where);
-  } else {
-    // The same decoder fed through callbacks: the same pixels, and a report every 1/64
-    // of the file read.
-    ProgressReader reader;
-    reader.bytes = &bytes;
-    reader.report_every = std::max<std::size_t>(1, bytes.size() / 64);
-    reader.progress = &progress;
-    const stbi_io_callbacks io{&ProgressReader::read, &ProgressReader::skip, &ProgressReader::eof};
-    int got_w = 0, got_h = 0, got_channels = 0;
-    stbi_uc* decoded = stbi_load_from_callbacks(&io, &reader, &got_w, &got_h, &got_channels, channels);
-    if (reader.stopped) {
-      // Reads end at once; stb_image may still finish the picture (with zeros for the
-      // unread data), and that picture is dropped.
-      if (decoded) stbi_image_free(decoded);
-      throw FileError(where, "decoding cancelled");
-    }
-    image = take_decoded(decoded, got_w, got_h, got_channels, channels, where);
   }
   if (progress) progress(1.0);
   return image;

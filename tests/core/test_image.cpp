@@ -181,7 +181,7 @@ TEST_CASE("image: a real London JPEG cut short is a FileError") {
 
 TEST_CASE("image: a header claiming 100000 x 100000 pixels is refused before decoding") {
   const auto dir = mien::test::temp_dir("image-huge");
-  // The header is valid (CRC checked by stb), the file holds no pixel data: the message
+  // The header is valid (its CRC too), the file holds no pixel data: the message
   // proves the size check ran on the header (the decoder would fail differently).
   write_bytes(dir / "huge.png", png_header_only(100000, 100000));
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "huge.png"),
@@ -191,7 +191,7 @@ TEST_CASE("image: a header claiming 100000 x 100000 pixels is refused before dec
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "wide.png"), doctest::Contains("claims 16385 x 1"), mien::FileError);
   // Control: the same construction at a sane size gets past the header check.
   write_bytes(dir / "small.png", png_header_only(4, 4));
-  CHECK_THROWS_WITH_AS(mien::load_image(dir / "small.png"), doctest::Contains("corrupt or truncated"), mien::FileError);
+  CHECK_THROWS_WITH_AS(mien::load_image(dir / "small.png"), doctest::Contains("small.png: corrupt PNG ("), mien::FileError);
 
   // JPEG: patch the frame header (SOF0: FF C0, length, precision, height, width).
   std::string jpg = jpeg_bytes(16, 16);

@@ -1,6 +1,6 @@
 #pragma once
-// 8-bit images and their I/O: PNG in by stb_image, JPEG in by libjpeg-turbo
-// (core/src/jpeg_decoder.h says why), PNG out by stb_image_write.
+// 8-bit images and their I/O: PNG in by libpng, JPEG in by libjpeg-turbo (not
+// stb_image: core/src/jpeg_decoder.h says why), PNG out by stb_image_write.
 
 #include <cstdint>
 #include <filesystem>
@@ -47,10 +47,9 @@ using DecodeProgress = std::function<bool(double fraction_done)>;
 /// decode_image (the same decoder, the same pixels) that reports its progress about
 /// every 1/64 and at the end (1). For a JPEG the fraction is of libjpeg's passes over
 /// the picture (one for a baseline JPEG; reading the scans, then the output, for a
-/// progressive one), so it follows the work. For a PNG it is the fraction of the file
-/// read: a PNG is read whole before it is inflated, so most of its work comes after
-/// 0.99. When `progress` returns false FileError "<name>: decoding cancelled" is thrown
-/// (a JPEG stops at once; the PNG decoder may first run to the end on zeros).
+/// progressive one); for a PNG, of its rows read (each row once per Adam7 pass for an
+/// interlaced one). Either way it follows the work. When `progress` returns false
+/// FileError "<name>: decoding cancelled" is thrown at once.
 Image decode_image(const std::string& bytes, const std::string& name, int channels, const DecodeProgress& progress);
 
 /// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
