@@ -103,16 +103,29 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
     // The mouth interior as in Mix: an opened mouth shows a cavity and teeth, not lip
     // skin stretched across the gap. The teach rig is the paper's triangle mesh, whose
     // first vertices are the FCPs, so the synthesized points can be read off `moved`.
-    ImageLayer mouth;
-    const FaceRig& tr = texture_rig(in);
-    if (moved && r.mesh.landmark_count == r.neutral.size() && moved->size() >= r.neutral.size() &&
-        tr.mesh.vertices.size() == to.size()) {
-      SynthesizedFace face;
-      face.points.assign(to.begin(), to.begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
-      face.moved = to;
-      mouth = overlay_layer(in.texture ? *in.texture : *in.photo, tr, face);
+    // The layer is made on the CPU (the expression texture reads the photo's skin around
+    // the face): 10+ ms on a large photo's display copy, so each panel keeps its last one
+    // while the photo, the face and the moved points are the same.
+    const Image& tex = in.texture ? *in.texture : *in.photo;
+    LayerCache& cache = layers_[id];
+    if (cache.photo != &tex || cache.revision != in.photo_revision || cache.neutral != *in.neutral || cache.to != to ||
+        cache.with_layer != (moved != nullptr)) {
+      cache.layer = ImageLayer{};
+      const FaceRig& tr = texture_rig(in);
+      if (moved && r.mesh.landmark_count == r.neutral.size() && moved->size() >= r.neutral.size() &&
+          tr.mesh.vertices.size() == to.size()) {
+        SynthesizedFace face;
+        face.points.assign(to.begin(), to.begin() + static_cast<std::ptrdiff_t>(r.neutral.size()));
+        face.moved = to;
+        cache.layer = overlay_layer(tex, tr, face);
+      }
+      cache.photo = &tex;
+      cache.revision = in.photo_revision;
+      cache.neutral = *in.neutral;
+      cache.to = to;
+      cache.with_layer = moved != nullptr;
     }
-    warp_->set_layer(mouth);
+    warp_->set_layer(cache.layer);
     warp_->render();
   }
   ImagePanel& panel = panels_[id];

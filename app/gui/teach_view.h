@@ -136,6 +136,16 @@ class TeachView {
   int texture_rig_w_ = 0, texture_rig_h_ = 0;
   FaceRig texture_rig_;
   std::map<std::string, ImagePanel> panels_;
+  /// Each photo panel's last overlay layer and what it was made from (photo()).
+  struct LayerCache {
+    const Image* photo = nullptr;
+    int revision = -1;
+    Shape neutral;
+    std::vector<Vec2> to;
+    bool with_layer = false;
+    ImageLayer layer;
+  };
+  std::map<std::string, LayerCache> layers_;
   Shape rig_neutral_;
   int rig_w_ = 0, rig_h_ = 0;
   FaceRig rig_;
