@@ -2,7 +2,6 @@
 // sizes refused before any recursive walk, 64-bit integers checked before narrowing,
 // every number of models and training sets checked for finiteness and range, and
 // messages that name the file and the field and never carry the JSON library's text.
-#include <chrono>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -62,13 +61,12 @@ TEST_CASE("json reader: 5 MB of unclosed brackets is refused at once, as a model
   const auto dir = mien::test::temp_dir("json-brackets");
   const fs::path f = dir / "brackets.json";
   write_text(f, std::string(5 << 20, '['));
-  const auto start = std::chrono::steady_clock::now();
+  // The depth message comes from the scan before parsing, which stops at depth 33; the
+  // JSON parser (9.3 s and 420 MB on this file, recursively) would have said "not valid
+  // JSON" instead. (No clock here: a time bound failed at load 10 on a fresh machine.)
   CHECK(error_of([&] { mien::load_model(f); }).find("brackets.json: nested deeper than 32") != std::string::npos);
   CHECK(error_of([&] { mien::read_training_set(f); }).find("brackets.json: nested deeper") != std::string::npos);
-  // Not a speed test: the scan stops at depth 33, so even a slow machine takes well
-  // under the 9.3 s the recursive parse took. A generous bound catches a regression
-  // to parsing first.
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(2));
+  CHECK(error_of([&] { mien::load_model(f); }).find("not valid JSON") == std::string::npos);
 }
 
 TEST_CASE("json reader: the size limit is checked and named") {
