@@ -176,13 +176,16 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // (AU23 + AU17); disgusted raises the upper lip as a block (AU10: the Cupid's bow,
   // the centre and the inner lip line together, so it does not come to a point under
   // the nose), wrinkles the nose and lifts the lower lids (AU9), the corners a little
-  // down, the brows only 0.18 lower. Intensities were set with the observer on the first
+  // down, the brows only 0.18 lower. Both angry and fear pull the mouth corners down
+  // (AU15): angry's pressed lips in a bitter, down-turned mouth, fear's stretched, open
+  // mouth turned down (the grimace of horror); without it both read mostly as neutral
+  // to both recognisers (assets/training/README.md). Intensities were set with the observer on the first
   // 12 London subjects at 1, both recognisers (docs/evaluation.md section 7), and kept
   // where the fold limiter leaves a typical face alone (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 1.5}, {4, 0.55}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
-      {2, {{4, 1.2}, {7, 1.6}, {17, 0.6}, {23, 1.2}}},
-      {3, {{1, 1.4}, {2, 0.2}, {4, 0.8}, {5, 1.3}, {7, 0.3}, {20, 1.2}, {26, 0.4}}},
+      {2, {{4, 1.2}, {7, 1.6}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
+      {3, {{1, 1.4}, {2, 0.2}, {4, 0.8}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.4}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.0}}},
       {5, {{9, 1.4}, {10, 1.5}, {15, 0.6}, {17, 0.6}}},
   };
