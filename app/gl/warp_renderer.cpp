@@ -41,6 +41,16 @@ PixelFormat target_format(int channels) {
   return channels <= 2 ? source_format(channels) : PixelFormat{GL_RGBA8, GL_RGBA};
 }
 
+/// A staging texture (made on first use) given storage for `image`'s size, no pixels:
+/// begin_source's source and continue_source's target, allocated in frames of their own.
+void allocate_staging(GLuint& texture, PixelFormat format, const Image& image, const char* what) {
+  if (texture == 0) glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, format.internal, image.width, image.height, 0, format.format, GL_UNSIGNED_BYTE, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl(what);
+}
+
 /// Texture parameters outlive glTexImage2D, so the swizzle is set for every upload.
 /// Only the target is swizzled (grey shows as grey wherever it is displayed, e.g. by
 /// ImGui); the source stays raw because the warp copies its channels into the target.
@@ -228,12 +238,7 @@ void WarpRenderer::set_source(const Image& source) {
 void WarpRenderer::begin_source(const Image& source) {
   check_source(source);
   Impl& m = *impl_;
-  if (m.pending_texture == 0) glGenTextures(1, &m.pending_texture);
-  const PixelFormat in = source_format(source.channels);
-  glBindTexture(GL_TEXTURE_2D, m.pending_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, in.internal, source.width, source.height, 0, in.format, GL_UNSIGNED_BYTE, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  check_gl("allocating the next source texture");
+  allocate_staging(m.pending_texture, source_format(source.channels), source, "allocating the next source texture");
   m.pending_width = source.width;
   m.pending_height = source.height;
   m.pending_channels = source.channels;
@@ -263,12 +268,7 @@ bool WarpRenderer::continue_source(const Image& source, double budget_ms) {
     return false;
   }
   if (!m.pending_target_ready) {  // a call of its own: the allocation is most of a budget
-    if (m.pending_target == 0) glGenTextures(1, &m.pending_target);
-    const PixelFormat out = target_format(source.channels);
-    glBindTexture(GL_TEXTURE_2D, m.pending_target);
-    glTexImage2D(GL_TEXTURE_2D, 0, out.internal, source.width, source.height, 0, out.format, GL_UNSIGNED_BYTE, nullptr);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    check_gl("allocating the next warp target texture");
+    allocate_staging(m.pending_target, target_format(source.channels), source, "allocating the next warp target texture");
     m.pending_target_ready = true;
     return false;
   }
