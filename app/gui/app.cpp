@@ -285,24 +285,21 @@ void App::run_pending_script() {
 }
 
 void App::autosave_if_due() {
+  PhaseTimer timer(phases.journal_ms);
+  for (const std::string& e : state.journal.take_errors()) state.messages.info(e);
   if (!state.options.autosave || !state.face.has_image() || is_bundled(state.face.annotation_path)) return;
-  // Every completed edit is appended to the face's journal at once (one short line,
-  // fdatasync'd: edit_journal.h), so a crash or kill -9 loses none. A drag in progress
-  // is not a completed edit: it is written when the button is released (no ImGui
-  // context when the App is driven headless: nothing is being dragged then). While
-  // found unsaved work is being offered, the journal it came from is left alone.
+  // Every completed edit is handed to the face's journal at once (one short line,
+  // appended and fdatasync'd by the journal's own thread: journal_writer.h), so a crash
+  // or kill -9 loses none but the one being written. A drag in progress is not a
+  // completed edit: it is written when the button is released (no ImGui context when
+  // the App is driven headless: nothing is being dragged then). While found unsaved
+  // work is being offered, the journal it came from is left alone.
   if (state.edit.points == state.last_autosaved_points || !state.autosave_offer.empty()) return;
-  if (!state.journal && !state.face_dirty()) return;
+  if (!state.journal.is_open() && !state.face_dirty()) return;
   if (ImGui::GetCurrentContext() != nullptr && ImGui::IsAnyMouseDown()) return;
   state.last_autosave = now;
-  try {
-    if (!state.journal)
-      state.journal = EditJournal::create(journal_path_for(state.face.annotation_path), state.face.saved_points);
-    state.journal->record(state.edit.points);
-    state.last_autosaved_points = state.edit.points;
-  } catch (const std::exception& e) {
-    state.messages.info(std::string("edit journal failed: ") + e.what());
-  }
+  state.journal.record(journal_path_for(state.face.annotation_path), state.face.saved_points, state.edit.points);
+  state.last_autosaved_points = state.edit.points;
 }
 
 void App::update_stats() {
@@ -325,6 +322,7 @@ void App::update_stats() {
     f.ui_queued_ms = last_ui_delay_ < 0 ? 0.0 : (delay_s - last_ui_delay_) * 1000.0;
     last_ui_delay_ = delay_s;
     f.gl_queued_ms = frame_log_->gl_threads_queued_ms();
+    state.journal.take_work(f.journal_disk_ms, f.journal_records);
     timespec mono{};
     clock_gettime(CLOCK_MONOTONIC, &mono);
     f.time_s = static_cast<double>(mono.tv_sec) + static_cast<double>(mono.tv_nsec) * 1e-9;

@@ -139,6 +139,10 @@ class App {
   void remove_autosave();
   /// After saving the face to `saved_to`: compacts its edit journal to the saved points.
   void compact_journal(const std::filesystem::path& saved_to);
+  /// Waits for the edit journal's writer to finish what it was asked (journal_writer.h),
+  /// before a face's annotation and journal are read back from disk; the wait goes in
+  /// the frame log's journal_ms.
+  void settle_journal();
   std::filesystem::path dialog_dir() const;
 
   // ---- the face queue (app_queue.cpp) ----

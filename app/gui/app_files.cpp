@@ -35,7 +35,7 @@ void App::open_face(LoadedFace loaded) {
   state.annotate = {};
   fit_views();
   state.last_autosaved_points = state.edit.points;
-  state.journal.reset();  // the previous face's journal; this face's starts with its first edit
+  state.journal.close();  // the previous face's journal; this face's starts with its first edit
   state.autosave_offer.clear();
   if (!loaded.autosave.empty() && state.options.autosave_prompt) state.autosave_offer = loaded.autosave.string();
   state.view = state.face_complete() ? (state.view == View::annotate || state.view == View::train ? View::mix : state.view)
@@ -62,12 +62,18 @@ void App::close_loading_face() {
   state.face = FaceDocument{};
   state.edit.points.clear();
   state.annotate = {};
-  state.journal.reset();
+  state.journal.close();
   state.last_autosaved_points.clear();
   state.undo.clear();
 }
 
+void App::settle_journal() {
+  PhaseTimer timer(phases.journal_ms);
+  state.journal.drain();
+}
+
 void App::open_path(const fs::path& path) {
+  settle_journal();
   try {
     switch (classify_file(path)) {
       case FileKind::photo: {
@@ -146,27 +152,22 @@ void App::load_model_file(const fs::path& path) {
 
 void App::remove_autosave() {
   if (!state.face.has_image()) return;
-  std::error_code ec;
-  fs::remove(autosave_path_for(state.face.annotation_path), ec);  // an older app's autosave
-  state.journal.reset();
-  fs::remove(journal_path_for(state.face.annotation_path), ec);
+  // Both removed by the journal's thread, after what it was asked to write before.
+  state.journal.remove(autosave_path_for(state.face.annotation_path));  // an older app's autosave
+  state.journal.remove(journal_path_for(state.face.annotation_path));
   state.last_autosaved_points = state.edit.points;
 }
 
 void App::compact_journal(const fs::path& saved_to) {
   // After a save the annotation holds every edit: the journal starts again from it
   // (compaction: one base record), ready for the next edit. Saved elsewhere (Save As),
-  // the old journal is removed and the new place gets one with its first edit.
-  std::error_code ec;
-  fs::remove(autosave_path_for(state.face.annotation_path), ec);
-  try {
-    if (state.journal && state.journal->path() == journal_path_for(saved_to)) {
-      state.journal->compact(state.edit.points);
-      state.last_autosaved_points = state.edit.points;
-      return;
-    }
-  } catch (const std::exception& e) {
-    state.messages.info(std::string("edit journal: ") + e.what());
+  // the old journal is removed and the new place gets one with its first edit. The
+  // journal's thread does it (a failed compaction removes the journal there).
+  state.journal.remove(autosave_path_for(state.face.annotation_path));
+  if (state.journal.is_open() && state.journal.path() == journal_path_for(saved_to)) {
+    state.journal.compact(state.edit.points);
+    state.last_autosaved_points = state.edit.points;
+    return;
   }
   remove_autosave();
 }
@@ -373,6 +374,7 @@ void App::open_training_photo(int subject_index, int entry) {
 }
 
 void App::add_training_subject(const fs::path& photo) {
+  settle_journal();
   try {
     LoadedFace face = load_face_from_photo(photo, *state.schema);  // validates the photo
     Subject subject;
@@ -394,6 +396,7 @@ void App::add_training_subject(const fs::path& photo) {
 }
 
 void App::add_expressive_photo(int subject, const fs::path& photo) {
+  settle_journal();
   try {
     if (subject < 0 || subject >= static_cast<int>(state.edit.training.subjects.size()))
       throw Error("add an expressive photo: there is no subject " + std::to_string(subject));
@@ -440,6 +443,7 @@ void App::restore_autosave() {
     Shape pts;
     if (offer.extension() == ".journal") {
       // Replay, then go on appending to the same journal after its last good record.
+      settle_journal();
       const auto replay = replay_journal(offer);
       if (!replay) throw FileError(offer.string(), "the edit journal has gone");
       if (replay->points.size() > state.schema->size())
@@ -447,7 +451,7 @@ void App::restore_autosave() {
                                             state.schema->name() + " schema has " + std::to_string(state.schema->size()));
       check_points_fit(replay->points, state.face.width(), state.face.height(), offer.string());
       pts = replay->points;
-      state.journal = EditJournal::resume(offer, *replay);
+      state.journal.resume(offer, *replay);
       state.last_autosaved_points = pts;
       if (replay->torn_tail) state.messages.info("the edit journal's last record was cut short (ignored)");
     } else {
@@ -464,10 +468,9 @@ void App::restore_autosave() {
 }
 
 void App::discard_autosave() {
-  std::error_code ec;
-  fs::remove(state.autosave_offer, ec);
+  state.journal.close();
+  state.journal.remove(state.autosave_offer);
   state.autosave_offer.clear();
-  state.journal.reset();
   state.last_autosaved_points = state.edit.points;
 }
 

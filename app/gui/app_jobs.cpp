@@ -48,6 +48,7 @@ void App::open_photo_in_background(const fs::path& photo, std::function<void()> 
   auto preview_shown = std::make_shared<bool>(false);
   const bool started = job.start("Open " + photo.filename().string(), [this, photo, schema, pending_then, preview_shown](JobControl& c) -> JobApply {
     const std::string name = photo.filename().string();
+    state.journal.drain();  // what the journal's thread was asked to write is on disk before it is read back
     c.progress(0.0, "reading " + name);
     const std::string bytes = read_file(photo);
     const ImageInfo info = read_image_info(bytes, photo.string());

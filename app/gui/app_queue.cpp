@@ -57,6 +57,7 @@ bool App::queue_go(std::size_t index) {
     keep_queue_states();
   }
   const QueueItem& item = q.item(index);
+  if (!is_large_photo_file(item.photo)) settle_journal();  // (a large one's worker waits for it)
   const auto arrived = [this, index] {
     FaceQueue& queue = state.queue;
     state.undo.clear();  // undo never reaches into another face

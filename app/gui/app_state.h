@@ -18,6 +18,7 @@
 #include "gui/side_panel.h"
 #include "gui/undo_stack.h"
 #include "mien/annotation.h"
+#include "gui/journal_writer.h"
 #include "mien/edit_journal.h"
 #include "mien/image.h"
 #include "mien/model.h"
@@ -173,8 +174,9 @@ struct AppState {
   std::string autosave_offer;     ///< unsaved work found for the opened face (a journal), to offer
   double last_autosave = 0.0;
   Shape last_autosaved_points;    ///< what the journal holds (the last recorded edit)
-  /// The open face's edit journal (edit_journal.h), started by its first edit.
-  std::optional<EditJournal> journal;
+  /// The open face's edit journal (edit_journal.h), started by its first edit and
+  /// written by its own thread (journal_writer.h).
+  JournalWriter journal;
 
   bool face_dirty() const { return face.has_image() && edit.points != face.saved_points; }
   bool training_dirty() const {

@@ -8,17 +8,18 @@
 namespace mien::gui {
 
 FrameLog::FrameLog(const std::string& path) : path_(path) {
-  if (!path_.empty()) std::ofstream(path_, std::ios::trunc) << "# frame interval_ms job fraction cpu_ms photo events_ms jobs_ms upload_ms ui_ms render_ms swap_ms ui_cpu_ms ui_queued_ms gl_queued_ms time_s\n";
+  if (!path_.empty()) std::ofstream(path_, std::ios::trunc) << "# frame interval_ms job fraction cpu_ms photo events_ms jobs_ms upload_ms ui_ms render_ms swap_ms ui_cpu_ms ui_queued_ms gl_queued_ms time_s journal_ms journal_disk_ms journal_records\n";
 }
 
 FrameLog::~FrameLog() { flush(); }
 
 void FrameLog::add(const Frame& f, double now) {
   if (path_.empty()) return;
-  char line[256];
-  std::snprintf(line, sizeof line, "%d %.2f %d %.3f %.2f %d %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.4f\n", f.index, f.interval_ms,
+  char line[320];
+  std::snprintf(line, sizeof line, "%d %.2f %d %.3f %.2f %d %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.2f %.4f %.2f %.2f %d\n", f.index, f.interval_ms,
                 f.job_running ? 1 : 0, f.fraction, f.cpu_ms, f.photo, f.events_ms, f.jobs_ms, f.upload_ms, f.ui_ms,
-                f.render_ms, f.swap_ms, f.ui_cpu_ms, f.ui_queued_ms, f.gl_queued_ms, f.time_s);
+                f.render_ms, f.swap_ms, f.ui_cpu_ms, f.ui_queued_ms, f.gl_queued_ms, f.time_s,
+                f.journal_ms, f.journal_disk_ms, f.journal_records);
   pending_ += line;
   if (now - last_flush_ > 0.5) {  // a few writes a second, never one per frame
     last_flush_ = now;

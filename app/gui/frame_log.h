@@ -18,7 +18,12 @@
 // the app's doing); gl_queued: the same for the GL driver's threads (llvmpipe-N, which
 // rasterize what the UI thread waits for at the swap), the most any one of them waited;
 // time_s: CLOCK_MONOTONIC at the line (to line it up with a profiler's
-// samples). Written in batches, and on close.
+// samples). Then the edit journal (journal_writer.h): journal_ms, the UI thread's wall
+// time in autosave_if_due (handing edits to the writer, and any drain() in the frame);
+// journal_disk_ms, the writer thread's time on the calls it finished since the frame
+// before (its appends and fdatasyncs); journal_records, the records it appended. The UI
+// thread no longer waits for the disk when journal_ms stays small while journal_disk_ms
+// is not. Written in batches, and on close.
 
 #include <chrono>
 #include <fstream>
@@ -60,6 +65,8 @@ class FrameLog {
     int photo = 0;
     double events_ms = 0, jobs_ms = 0, upload_ms = 0, ui_ms = 0, render_ms = 0, swap_ms = 0, ui_cpu_ms = 0;
     double ui_queued_ms = 0, gl_queued_ms = 0, time_s = 0;
+    double journal_ms = 0, journal_disk_ms = 0;
+    int journal_records = 0;
   };
   /// The calling thread's schedstat (run time and run delay, seconds); zeros when the
   /// kernel does not report it.

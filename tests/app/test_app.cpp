@@ -276,14 +276,16 @@ TEST_CASE("App: every completed edit is in the face's journal; a new App offers 
     app.end_frame();
     CHECK_FALSE(fs::exists(journal));  // no edit yet, no journal
     REQUIRE(app.commands.run("file.import-points", asset_path(kDefaultFacePoints).string()));
-    app.end_frame();
+    app.end_frame();  // the edit is complete: handed to the journal's thread
+    app.state.journal.drain();
     REQUIRE(fs::exists(journal));
     for (int k = 0; k < 3; ++k) {
       REQUIRE(app.commands.run("edit.remove-last-point"));
-      app.end_frame();  // the edit is complete: appended and flushed before the frame ends
+      app.end_frame();
     }
     expected = app.state.edit.points;
     REQUIRE(expected.size() == bundled_points().size() - 3);
+    app.state.journal.drain();  // appended and flushed, one record per edit, in order
     const auto r = replay_journal(journal);
     REQUIRE(r);
     CHECK(r->edits == 4);
@@ -303,12 +305,14 @@ TEST_CASE("App: every completed edit is in the face's journal; a new App offers 
     REQUIRE(app.commands.run("edit.remove-last-point"));
     app.end_frame();
     expected = app.state.edit.points;
+    app.state.journal.drain();
     auto r = replay_journal(journal);
     REQUIRE(r);
     CHECK(r->edits == 5);
     CHECK(r->points == expected);
     REQUIRE(app.commands.run("file.save"));
     CHECK(app.state.messages.pending_error.empty());
+    app.state.journal.drain();
     r = replay_journal(journal);
     REQUIRE(r);
     CHECK(r->edits == 0);  // compacted: one base record, the saved points

@@ -14,6 +14,8 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(teach_steps gui_teach_steps.py 400)
   # kill -9 loses no completed edit (writable and read-only photo folders).
   mien_gui_test(kill_restore gui_kill_restore.py 240)
+  # Issue 13: the edit journal is written by its own thread; the UI thread hands edits over.
+  mien_gui_test(journal_thread gui_journal_thread.py 120)
   # Mix: the triangle / smooth warp choice changes the face, not the corners.
   mien_gui_test(mix_smooth gui_mix_smooth.py 240)
   # Auto-place (dlib) by command.

@@ -1,7 +1,7 @@
 #pragma once
-// The app's edit journal: every completed edit of a face's points is appended to a
-// small file and fsync'd before the app goes on, so a crash or kill -9 loses no
-// completed edit; the next open replays it and offers the result (issue 12 item 4).
+// The app's edit journal: every completed edit of a face's points is appended to a small file and
+// fsync'd before record() returns (the app calls it on a thread of its own: app/gui/journal_writer.h),
+// so a crash or kill -9 loses no recorded edit; the next open replays it and offers it (issue 12 item 4).
 // No GL, no GUI: the app decides when an edit is complete, this file keeps it.
 //
 // Format (text, one record a line, append-only):
