@@ -11,6 +11,7 @@
 
 #include "mien/assert.h"
 #include "mien/error.h"
+#include "pixel_memory.h"
 
 namespace mien::jpeg {
 namespace {
@@ -156,7 +157,7 @@ bool run(Job& job, ErrorManager& err, ProgressManager& pm) {
   const int components = cinfo.output_components;
   bool allocated = true;
   try {
-    *job.out = Image(width, height, components);
+    *job.out = allocate_image(width, height, components);  // pages faulted in bulk: pixel_memory.h
   } catch (const std::bad_alloc&) {
     allocated = false;
   }
