@@ -3,6 +3,8 @@
 // out, the pixels it carries counted; fold-overs drawn in red and explained.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <tuple>
 
 #include "gl/overlay_renderer.h"
@@ -25,14 +27,39 @@ int triangle_at(const std::vector<Triangle>& tris, const std::vector<Vec2>& v, V
   return -1;
 }
 
-/// Pixel centres inside the triangle (what the warper writes for it).
+/// Pixel centres inside the triangle (what the warper writes for it), as `inside`
+/// counts them, a row at a time: the row's span from where its centre line crosses the
+/// edges, its two ends then settled by `inside` itself (rounding at an edge). Testing
+/// every pixel of the box instead cost step 6 8-12 ms a frame on a large photo, whose
+/// moving triangle covers 10^5 pixels (perf, at load 5-7).
 long pixel_count(Vec2 a, Vec2 b, Vec2 c) {
   const int x0 = static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))), x1 = static_cast<int>(std::ceil(std::max({a.x, b.x, c.x})));
   const int y0 = static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))), y1 = static_cast<int>(std::ceil(std::max({a.y, b.y, c.y})));
+  const auto in = [&](int x, double yc) { return inside(Vec2(x + 0.5, yc), a, b, c); };
   long n = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      if (inside(Vec2(x + 0.5, y + 0.5), a, b, c)) ++n;
+  for (int y = y0; y <= y1; ++y) {
+    const double yc = y + 0.5;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (auto [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+      if ((p.y - yc) * (q.y - yc) > 0) continue;  // the edge is above or below the row
+      if (p.y == q.y) {
+        lo = std::min({lo, p.x, q.x});
+        hi = std::max({hi, p.x, q.x});
+      } else {
+        const double x = p.x + (yc - p.y) * (q.x - p.x) / (q.y - p.y);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+    if (lo > hi) continue;
+    int l = std::clamp(static_cast<int>(std::ceil(lo - 0.5)), x0, x1 + 1);
+    int r = std::clamp(static_cast<int>(std::floor(hi - 0.5)), x0 - 1, x1);
+    while (l <= r && !in(l, yc)) ++l;
+    while (l - 1 >= x0 && in(l - 1, yc)) --l;
+    while (r >= l && !in(r, yc)) --r;
+    while (r + 1 <= x1 && in(r + 1, yc)) ++r;
+    if (r >= l) n += r - l + 1;
+  }
   return n;
 }
 

@@ -78,6 +78,7 @@ bool TeachView::ensure_texture(const TeachInputs& in) {
   uploading_ = false;
   uploaded_revision_ = in.photo_revision;
   uploaded_photo_ = &tex;
+  rendered_ = {};  // a new source: the target's last render is gone
   for (auto& [name, panel] : panels_) panel.view.fit_pending = true;  // a new photo: fit it
   return true;
 }
@@ -98,8 +99,6 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
       for (Vec2& p : from) p /= f;
       for (Vec2& p : to) p /= f;
     }
-    warp_->set_mesh(from, r.mesh.triangles);
-    warp_->set_destination(to);
     // The mouth interior as in Mix: an opened mouth shows a cavity and teeth, not lip
     // skin stretched across the gap. The teach rig is the paper's triangle mesh, whose
     // first vertices are the FCPs, so the synthesized points can be read off `moved`.
@@ -124,9 +123,20 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
       cache.neutral = *in.neutral;
       cache.to = to;
       cache.with_layer = moved != nullptr;
+      ++cache.generation;
     }
-    warp_->set_layer(cache.layer);
-    warp_->render();
+    // A panel without moved points shows the photo itself (draw_source below: the
+    // identity warp's pixels, without the render). A warped one renders only when what
+    // it shows differs from the target's last render (Rendered, teach_view.h).
+    const bool same = rendered_.id == id && rendered_.photo == &tex && rendered_.revision == in.photo_revision &&
+                      rendered_.from == from && rendered_.to == to && rendered_.layer_generation == cache.generation;
+    if (moved && !same) {
+      warp_->set_mesh(from, r.mesh.triangles);
+      warp_->set_destination(to);
+      warp_->set_layer(cache.layer);
+      warp_->render();
+      rendered_ = {id, &tex, in.photo_revision, std::move(from), std::move(to), cache.generation};
+    }
   }
   ImagePanel& panel = panels_[id];
   ImGui::SetCursorScreenPos(min);
@@ -147,7 +157,9 @@ ImagePanel& TeachView::photo(const std::string& id, const TeachInputs& in, ImVec
     if (ready) {
       gl::ViewTransform texels = t;
       texels.zoom *= f;
-      warp_->draw_result(texels, panel.view.scale * static_cast<float>(f) < 1.0f);
+      const bool smooth = panel.view.scale * static_cast<float>(f) < 1.0f;
+      if (moved) warp_->draw_result(texels, smooth);
+      else warp_->draw_source(texels, smooth);
     }
     if (scene && options) overlay_->draw(*scene, *options, t);
   });

@@ -144,8 +144,21 @@ class TeachView {
     std::vector<Vec2> to;
     bool with_layer = false;
     ImageLayer layer;
+    unsigned generation = 0;  ///< counts the layers made for this panel
   };
   std::map<std::string, LayerCache> layers_;
+  /// What the warp renderer's target holds: the panel and the inputs of its last render.
+  /// A panel asking for the same again draws it as it is: on a large photo's 2000x2000
+  /// display copy a render is a 16 MB blit on the UI thread and 4 megapixels for
+  /// llvmpipe, which step 6 (two panels) paid twice a frame for an unchanged picture.
+  struct Rendered {
+    std::string id;
+    const Image* photo = nullptr;
+    int revision = -1;
+    std::vector<Vec2> from, to;
+    unsigned layer_generation = 0;
+  };
+  Rendered rendered_;
   Shape rig_neutral_;
   int rig_w_ = 0, rig_h_ = 0;
   FaceRig rig_;
