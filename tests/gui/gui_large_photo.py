@@ -7,9 +7,13 @@ frames of that (the baseline before) it opens the big one by File > Open's comma
 and after the load draws 200 more (the landing and the baseline after). While it loads:
   - a 1000x1000 preview (the JPEG decoded at 1/8) is open at once, in the photo's own
     8000x8000 pixels, and the view does not move when the photo replaces it;
-  - a point clicked on the preview lands where it was clicked, in the photo's pixels;
-  - the status bar shows the job's progress in MB read and a Cancel button, and the
-    progress rises through the decode.
+  - a point clicked on the preview lands where it was clicked, in the photo's pixels
+    (the test says when the load was so quick that the click came after it);
+  - the status bar shows the job's progress bar and a Cancel button with the preview,
+    the decode's progress in MB (seen in the layout, or, as the decode can now take
+    0.2 s, known from the frame log's fractions, which only that progress reports),
+    and the progress rises through the decode (the time to its first value above 0 is
+    printed: the photo's memory is allocated before it, core/src/pixel_memory.h).
 Frame intervals (the frame log, frame_log.h), over every frame drawn while the job ran
 and the 30 as the photo lands (its display copy's textures go up in steps: live_warp.cpp):
   - always: no frame cost the window 100 ms of CPU (cpu_ms: the process less the
@@ -18,16 +22,23 @@ and the 30 as the photo lands (its display copy's textures go up in steps: live_
     whole texture allocation or upload). CPU time is what the machine's load inflates
     least; at load 11 the worst frames cost 40 and 16 ms (Annotate), 49 and 36 (Teach,
     whose first frame with the photo also builds its page: 50 ms for the UI thread there).
-    Should a baseline frame, with no job, cost more than a limit (a 130 ms one was seen
-    at load 11), that frame's cost is the limit: the machine's own is not judged;
+    The same for the interval less the time the UI and GL threads waited for a core
+    (the kernel's run delay): no frame over 100 ms of the app's own time (its work and
+    its waits, such as a disk flush on the UI thread). Should a baseline frame, with no
+    job, cost more than a limit (a 130 ms one was seen at load 11), that frame's cost
+    is the limit: the machine's own is not judged;
   - the issue's own criterion, none over 100 ms wall clock, judged when the machine is
     quiet enough to tell: both baselines (150 frames before the load on a small photo
     and after it on the display copy, no job) under 50 ms. On a loaded, shared machine a
     window with nothing to do misses 100 ms by itself; the test then says it did not
-    judge that and why, and passes or fails on the CPU checks above.
+    judge that and why, and passes or fails on the checks above. With
+    MIEN_LARGE_PHOTO_ATTEMPTS=N an unjudged run is tried again, up to N runs; the first
+    judged one gives the verdict (a judged run is never retried). The line before PASS
+    says "VERDICT ...: met" only when the rule was judged.
 The figures (mean, p95, max of the intervals; of the intervals less the time the UI
 thread and the GL threads waited for a core, the kernel's run delay; the window's CPU;
-the load average) are printed for every run. Then the app is started again on the same
+the load average; the five longest frames and where their time went) are printed for
+every run. Then the app is started again on the same
 photo, annotated, in the Teach view at step 6: its panels draw the display copy (checked
 in a screenshot), which goes up in steps, and the same checks hold for the 60 frames after
 the photo lands. Harness: guilib.py.
@@ -45,7 +56,8 @@ QUIET_MS = 50.0
 LANDING_FRAMES = 30
 
 # Frame log columns (frame_log.h).
-INTERVAL, JOB, FRACTION, CPU, PHOTO, EVENTS, UPLOAD, UI_CPU, UI_QUEUED, GL_QUEUED = 1, 2, 3, 4, 5, 6, 8, 12, 13, 14
+INTERVAL, JOB, FRACTION, CPU, PHOTO, EVENTS, UPLOAD, UI_CPU, UI_QUEUED, GL_QUEUED, TIME_S, JOURNAL_MS = \
+    1, 2, 3, 4, 5, 6, 8, 12, 13, 14, 15, 16
 # The UI thread's own CPU in one frame: the work it did itself. Idle frames cost it 1-3
 # ms; the old landing cost it 47-56 ms in each of two frames (allocating two 16 MB
 # textures from cold memory, at load 4), the new one under 10 ms.
@@ -79,10 +91,37 @@ def inner(mien, assets):
     guilib.run("convert", os.path.join(guilib.ROOT, "data", "london", "images", "001_neutral.jpg"),
                "-sample", "%dx%d!" % (SIDE, SIDE), "-quality", "85", photo, timeout=120)
     small = guilib.london_face(work, "002", "neutral", annotate=False)
-    frames = os.path.join(work, "frames.txt")
+    attempts = max(1, int(os.environ.get("MIEN_LARGE_PHOTO_ATTEMPTS", "1")))
+    verdicts = []
+    for attempt in range(1, attempts + 1):
+        if attempts > 1:
+            print("attempt %d of %d (load average %s)" % (attempt, attempts, loadavg()))
+        before, during, landing, after = open_large(mien, assets, work, photo, small, attempt)
+        verdict = judge("while the photo loaded or landed", during + landing, (before, after))
+        verdicts.append(verdict)
+        if verdict == "judged":
+            break  # a quiet run's verdict is the verdict; only an unjudged run is tried again
+    teach_verdict = teach(mien, assets, work, photo, (before, after))
+    shutil.rmtree(work, ignore_errors=True)
+    print("VERDICT (the issue's criterion, no interval over %.0f ms wall clock while an 8000x8000 photo opens): %s; "
+          "in Teach: %s" % (LIMIT_MS, "met, judged on a quiet attempt" if "judged" in verdicts else
+                            "not judged in %d attempt(s): the machine was too busy (baselines over %.0f ms); the "
+                            "CPU and own-time checks passed" % (len(verdicts), QUIET_MS), teach_verdict))
+    print("PASS: large_photo")
+
+
+def open_large(mien, assets, work, photo, small, attempt):
+    """One run of the app: the small photo, then the large one opened by command. Checks
+    the preview, the click on it, the progress and the landing; returns the frame log's
+    (baseline before, while loading, as the photo lands, baseline after)."""
+    frames = os.path.join(work, "frames-%d.txt" % attempt)
+    annotation = os.path.join(work, "big.fcp.json")
+    for stale in (annotation, os.path.join(work, "big.fcp.journal")):
+        if os.path.exists(stale):
+            os.remove(stale)
     args = [small, "--view", "annotate", "--frame-log", frames,
             "--exec", "wait 150; file.open %s; wait-job; wait 200" % photo]
-    with guilib.GuiApp(mien, args, work, env=guilib.app_env(work, assets)) as app:
+    with guilib.GuiApp(mien, args, work, tag="open-%d" % attempt, env=guilib.app_env(work, assets)) as app:
         layout = app.wait("the preview", lambda l: l["texts"].get("face.loading") == "1", timeout=120)
         # No screenshot while it loads: grabbing the X screen stalls Xvfb, and with it
         # the app's buffer swap, which is not what this measures.
@@ -93,14 +132,26 @@ def inner(mien, assets):
         preview_view = layout["views"]["annotate"]
         if preview_view["image_size"] != [SIDE, SIDE]:
             fail("the view lays out %s, expected the photo's size" % preview_view["image_size"])
+        if "job.progress" not in layout["items"] or "job.cancel" not in layout["items"]:
+            fail("the preview is shown without the job's progress bar and Cancel: %s" % sorted(layout["items"]))
         # A click on the preview places point 0 at the photo's pixel under the cursor.
         target = (3100.0, 2900.0)
         clicked = guilib.place_points(app, "annotate", [target])[0]
-        layout = app.wait("progress in MB", lambda l: "job.progress" in l["items"] and "job.cancel" in l["items"] and
-                          " MB" in l["texts"].get("job.message", ""), timeout=120)
-        print("while loading: " + layout["texts"]["job.message"])
-        layout = app.wait("the photo to arrive", lambda l: "face.loading" not in l["texts"] and "job" not in l["texts"],
-                          timeout=240)
+        on_preview = app.layout()["texts"].get("face.loading") == "1"
+        # The decode's progress text ("decoding big.jpg: 0.5 of 2.6 MB") lasts as long as
+        # the decode: 0.2-1 s, which a look at the layout now and then can miss. The
+        # frame log's fraction then says the same (checked below): values between 0
+        # and 0.9 come only from the decode's progress, which sets that text with them.
+        seen = []
+
+        def arrived(l):
+            if " MB" in l["texts"].get("job.message", "") and not seen:
+                seen.append(l["texts"]["job.message"])
+            return "face.loading" not in l["texts"] and "job" not in l["texts"]
+        layout = app.wait("the photo to arrive", arrived, timeout=240)
+        print("while loading: %s; the point was placed %s" % (
+            seen[0] if seen else "(the decode's text in MB came and went between two looks at the layout)",
+            "on the preview" if on_preview else "after the photo had arrived (the load was that quick)"))
         if layout["views"]["annotate"]["image_origin"] != preview_view["image_origin"] or \
                 layout["views"]["annotate"]["scale"] != preview_view["scale"]:
             fail("the view moved when the photo arrived: %s, on the preview %s" % (layout["views"]["annotate"], preview_view))
@@ -113,7 +164,7 @@ def inner(mien, assets):
         guilib.wait_for_file("200 frames after the load", frames, timeout=90,
                              predicate=lambda p: frames_after_job(p) >= 200)
         app.key("ctrl+s")
-        annotation = guilib.wait_for_file("the annotation", os.path.join(work, "big.fcp.json"))
+        guilib.wait_for_file("the annotation", annotation)
         app.screenshot(os.path.join(work, "open.png"), settle=0.3)
         app.quit()
     point = guilib.read_json(annotation)["points"][0]
@@ -125,7 +176,7 @@ def inner(mien, assets):
              % (point, clicked, target, tolerance))
 
     if os.environ.get("MIEN_FRAME_LOG_COPY"):  # for a look at the phases afterwards
-        shutil.copy(frames, os.environ["MIEN_FRAME_LOG_COPY"])
+        shutil.copy(frames, os.environ["MIEN_FRAME_LOG_COPY"] + ("" if attempt == 1 else ".%d" % attempt))
     rows = [[float(x) for x in line.split()] for line in open(frames) if not line.startswith("#")]
     job = [i for i, r in enumerate(rows) if r[JOB] == 1]
     first, last = job[0], job[-1]
@@ -146,6 +197,8 @@ def inner(mien, assets):
                        ("as the photo lands", landing), ("baseline after (the 2000x2000 copy, no job)", after)):
         print("%s: interval %s; less the run delay %s; window CPU %s; UI thread CPU %s; UI thread's run delay %s"
               % (name, stats(part), stats(part, own_ms), stats(part, CPU), stats(part, UI_CPU), stats(part, UI_QUEUED)))
+    worst(during + landing)
+    print("progress: %s" % progress_figures(during))
     print("frames on the preview: %d; progress values reported: %d (max %.2f)" %
           (len(preview), len(fractions), max(fractions) if fractions else -1))
     if len(during) < 10:
@@ -153,49 +206,77 @@ def inner(mien, assets):
     if len(preview) < 5:
         fail("only %d frames showed the preview" % len(preview))
     # Rising through the load: from 0 to 0.85 or more with values between (how many
-    # depends on how many frames the decode spans: 3 to 15 here, at 1-4 s).
+    # depends on how many frames the decode spans: 3 to 15 here, at 0.2-4 s).
     if not fractions or max(fractions) < 0.85 or not any(0 < f < 0.85 for f in fractions):
         fail("the progress did not rise through the load: %s" % fractions)
+    if not seen and not any(0 < f < 0.9 for f in fractions):
+        fail("no progress in MB was shown: neither seen in the layout nor in the frame log (%s)" % fractions)
     if len(before) < 100 or len(after) < 100:
         fail("baselines of %d and %d frames, expected 140 each" % (len(before), len(after)))
-    judge("while the photo loaded or landed", during + landing, (before, after))
-    teach(mien, assets, work, photo, (before, after))
-    shutil.rmtree(work, ignore_errors=True)
-    print("PASS: large_photo")
+    return before, during, landing, after
+
+
+def worst(rows, count=5):
+    """Prints the frames with the longest intervals and where their time went."""
+    names = ("interval", "cpu", "events", "jobs", "upload", "ui", "render", "swap", "ui_cpu", "ui_queued", "gl_queued")
+    columns = (INTERVAL, CPU, EVENTS, 7, UPLOAD, 9, 10, 11, UI_CPU, UI_QUEUED, GL_QUEUED)
+    for r in sorted(rows, key=lambda r: -r[INTERVAL])[:count]:
+        extra = ", journal %.1f" % r[JOURNAL_MS] if len(r) > JOURNAL_MS else ""
+        print("  frame %d: " % r[0] + ", ".join("%s %.1f" % (n, r[c]) for n, c in zip(names, columns)) + extra + " ms")
+
+
+def progress_figures(during):
+    """From the job's start: the first progress above 0 (the photo's memory is allocated
+    just before it: core/src/pixel_memory.h), 0.9, and the end."""
+    t0 = during[0][TIME_S]
+    rising = [r for r in during if r[FRACTION] > 0]
+    if not rising:
+        return "never above 0"
+    preview = next((r[TIME_S] - t0 for r in during if r[PHOTO] == 1), float("nan"))
+    return "the preview after %.2f s, the first value above 0 after %.2f s (%.3f), 0.9 after %.2f s, the job took %.2f s" % (
+        preview, rising[0][TIME_S] - t0, rising[0][FRACTION],
+        next((r[TIME_S] - t0 for r in during if r[FRACTION] >= 0.9), float("nan")), during[-1][TIME_S] - t0)
 
 
 def judge(what, judged, baselines, ui_cpu_limit=None):
     """The checks of the docstring over the frames `judged`; `baselines`: the frames
-    drawn with no job before and after the load."""
+    drawn with no job before and after the load. Returns "judged" when the wall-clock
+    rule was judged (and held: it fails otherwise), else "not judged"."""
     ui_cpu_limit = ui_cpu_limit or UI_CPU_LIMIT_MS
     quiet = tuple(max(r[INTERVAL] for r in b) for b in baselines)
     # CPU time is what load inflates least, but not nothing: on this VM a frame with no
     # job at all has cost the window 130 ms at load 11 (llvmpipe's threads). A limit the
     # machine breaks by itself would judge the machine, so it is raised to the worst
-    # baseline frame when that is higher, and the test says so.
-    for column, limit, name in ((CPU, LIMIT_MS, "cost the window"), (UI_CPU, ui_cpu_limit, "kept the UI thread busy for")):
-        idle = max(r[column] for b in baselines for r in b)
+    # baseline frame when that is higher, and the test says so. The same for the
+    # interval less the time the UI and GL threads waited for a core (own_ms): what is
+    # left is the app's own doing, its work and its waits (a disk flush, the X server).
+    for column, limit, name in ((CPU, LIMIT_MS, "cost the window"), (UI_CPU, ui_cpu_limit, "kept the UI thread busy for"),
+                                (own_ms, LIMIT_MS, "took, less the run delay,")):
+        value = column if callable(column) else (lambda r, c=column: r[c])
+        idle = max(value(r) for b in baselines for r in b)
         if idle > limit:
-            print("note: a frame with no job %s %.1f ms of CPU: that is the limit %s instead of %.0f ms"
+            print("note: a frame with no job %s %.1f ms: that is the limit %s instead of %.0f ms"
                   % (name, idle, what, limit))
             limit = idle
-        costly = [r for r in judged if r[column] > limit]
+        costly = [r for r in judged if value(r) > limit]
         if costly:
-            worst = max(costly, key=lambda r: r[column])
-            fail("%d frame(s) %s more than %.0f ms of CPU %s (worst %.1f ms: frame %d)"
-                 % (len(costly), name, limit, what, worst[column], worst[0]))
+            worst_row = max(costly, key=value)
+            fail("%d frame(s) %s more than %.0f ms %s (worst %.1f ms: frame %d)"
+                 % (len(costly), name, limit, what, value(worst_row), worst_row[0]))
     over = [r for r in judged if r[INTERVAL] > LIMIT_MS]
+    figures = "%d frames, max %.1f ms, %d over %.0f; baselines up to %.1f / %.1f ms; load average %s" % (
+        len(judged), max(r[INTERVAL] for r in judged), len(over), LIMIT_MS, quiet[0], quiet[1], loadavg())
     if quiet[0] < QUIET_MS and quiet[1] < QUIET_MS:
         if over:
             fail("%d frame(s) came more than %.0f ms apart %s (worst %.1f ms), on a machine quiet enough to tell "
-                 "(baselines up to %.1f / %.1f ms)" % (len(over), LIMIT_MS, what, max(r[INTERVAL] for r in over), *quiet))
-        print("judged: no interval over %.0f ms wall clock %s (%d frames, max %.1f ms; baselines up to %.1f / %.1f ms)"
-              % (LIMIT_MS, what, len(judged), max(r[INTERVAL] for r in judged), *quiet))
-    else:
-        # Frames of 50+ ms with nothing to do: the machine is shared and loaded, and a
-        # 100 ms wall-clock interval cannot be told from its own. The checks above hold.
-        print("not judged: the %.0f ms wall-clock limit %s (baselines up to %.1f / %.1f ms with no job, over %.0f); "
-              "%d of %d frames over it" % (LIMIT_MS, what, quiet[0], quiet[1], QUIET_MS, len(over), len(judged)))
+                 "(%s)" % (len(over), LIMIT_MS, what, max(r[INTERVAL] for r in over), figures))
+        print("judged: no interval over %.0f ms wall clock %s (%s)" % (LIMIT_MS, what, figures))
+        return "judged"
+    # Frames of 50+ ms with nothing to do: the machine is shared and loaded, and a
+    # 100 ms wall-clock interval cannot be told from its own. The checks above hold.
+    print("not judged: the %.0f ms wall-clock limit %s, the baselines went over %.0f ms with no job (%s)"
+          % (LIMIT_MS, what, QUIET_MS, figures))
+    return "not judged"
 
 
 def teach(mien, assets, work, photo, baselines):
@@ -244,7 +325,7 @@ def teach(mien, assets, work, photo, baselines):
     # step 6's triangle figures in the photo's pixels): 34-36 ms of the UI thread at load
     # 10-11, and 10-16 ms a frame after. The upload this checks would be far more (a
     # 2000x2000 texture in one call: 100-240 ms; the 8000x8000 photo's 256 MB, more).
-    judge("in Teach as the photo landed", landing, baselines, ui_cpu_limit=TEACH_UI_CPU_LIMIT_MS)
+    return judge("in Teach as the photo landed", landing, baselines, ui_cpu_limit=TEACH_UI_CPU_LIMIT_MS)
 
 
 def frames_after_job(path):
