@@ -170,24 +170,28 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // AU2: the arched, evenly raised brow is surprise's, and the observer read fear with
   // half of AU2 as surprise on 7 of 12 faces), over wide eyes, lips stretched and parted.
   // Angry and disgusted differ where Ekman & Friesen tell them apart: angry lowers the
-  // brows hard (0.36 base at the inner ends) and presses the lips thin against a raised
+  // brows hard (0.40 base at the inner ends, 0.18 inward) and presses the lips thin against a raised
   // chin under narrowed, tense eyes (AU7: the lower lids up, the upper lids a little down
   // under the lowered brows; a glare, AU5, read less angry to both recognisers)
   // (AU23 + AU17); disgusted raises the upper lip as a block (AU10: the Cupid's bow,
   // the centre and the inner lip line together, so it does not come to a point under
   // the nose), wrinkles the nose and lifts the lower lids (AU9), the corners a little
-  // down, the brows only 0.18 lower. Both angry and fear pull the mouth corners down
+  // down, the brows only 0.23 lower. Both angry and fear pull the mouth corners down
   // (AU15): angry's pressed lips in a bitter, down-turned mouth, fear's stretched, open
   // mouth turned down (the grimace of horror); without it both read mostly as neutral
-  // to both recognisers (assets/training/README.md). Intensities were set with the observer on the first
-  // 12 London subjects at 1, both recognisers (docs/evaluation.md section 7), and kept
-  // where the fold limiter leaves a typical face alone (assets/training/README.md).
+  // to both recognisers (assets/training/README.md). Fourth round (issue 8): angry's
+  // eyes less squeezed (AU7 1.6 -> 1.2) with a touch of AU9's procerus pull on the inner
+  // brows, fear's inner brows higher and knit harder and its lips stretched wider,
+  // disgust's nose wrinkle and upper lip raise stronger (1.8 AU9 + 1.8 AU10). Intensities
+  // were set with the observer at 1, both recognisers (docs/evaluation.md section 7),
+  // and kept where the fold limiter leaves a typical face alone and the texture's ink
+  // still grows along every slider (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 1.5}, {4, 0.55}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
-      {2, {{4, 1.2}, {7, 1.6}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
-      {3, {{1, 1.4}, {2, 0.2}, {4, 0.8}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.4}, {26, 0.5}}},
+      {2, {{4, 1.2}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
+      {3, {{1, 1.6}, {2, 0.2}, {4, 1.0}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.6}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.0}}},
-      {5, {{9, 1.4}, {10, 1.5}, {15, 0.6}, {17, 0.6}}},
+      {5, {{9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},
   };
   static const std::vector<AuthoredEmotion> used = with_overrides(e);
   return used;

@@ -225,7 +225,9 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
         fold.push_back((1 - t) * (1 - t) * a + 2 * t * (1 - t) * m + t * t * e);
       std::vector<double> depth = {0.3, 0.9, 1.0, 0.75, 0.0};
       if (side < 0) std::reverse(fold.begin(), fold.end()), std::reverse(depth.begin(), depth.end());
-      add(c, fold, depth, 0.26 * f.nasolabial, 0.036, true);
+      // Wide and soft rather than deep: a narrow dark crease read as drawn on (London
+      // 026, 043).
+      add(c, fold, depth, (0.22 + 0.06 * f.nose) * f.nasolabial, 0.046, true);
     }
   }
 
@@ -292,13 +294,14 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
   }
 
   // Mouth corners pulled down (AU15): a shadow running down and out from each corner,
-  // the bulge beside it.
+  // the bulge beside it. Soft and wide: the skin folds over a rounded bulge, and a
+  // narrow dark stroke read as drawn on (London 026, 043).
   if (f.corners_down > 0) {
     for (double side : sides) {
       const Vec2 k = s[side < 0 ? kMouthL : kMouthR];
       add(c, {k + Vec2{side * 0.03, -0.04}, k + Vec2{side * 0.07, -0.17}, k + Vec2{side * 0.10, -0.30}},
-          {0.5, 1.0, 0.0}, -0.35 * f.corners_down, 0.035);
-      add(c, {k + Vec2{side * 0.10, -0.02}, k + Vec2{side * 0.14, -0.15}}, {1.0, 0.0}, 0.08 * f.corners_down, 0.05);
+          {0.5, 1.0, 0.0}, -0.24 * f.corners_down, 0.055);
+      add(c, {k + Vec2{side * 0.12, -0.02}, k + Vec2{side * 0.16, -0.15}}, {1.0, 0.0}, 0.06 * f.corners_down, 0.07);
     }
   }
   return c;
@@ -338,8 +341,13 @@ FoldDepths measure_fold_depths(const Shape& neutral, const Shape& synthesized) {
   FoldDepths f;
   const double inward = 0.5 * (dx(kBrowLInner) - dx(kBrowRInner));
   // The corrugator (AU4) draws the brows together and folds the skin between them;
-  // lowering alone (AU9's procerus) folds the root of the nose instead (f.nose).
-  f.frown = ramp(inward, 0.02, 0.15);
+  // lowering alone (AU9's procerus) folds the root of the nose instead (f.nose). Inner
+  // brows that rise as they come together (AU1+4, sad and fear) fold the skin between
+  // them less deeply and into the middle of the forehead instead (Ekman & Friesen), so
+  // their rise takes half its amount off the pull: a linear combination of the motions,
+  // so the depth stays a non-decreasing ramp along each slider.
+  const double inner_rise = std::max(0.0, 0.5 * (dy(kBrowLInner) + dy(kBrowRInner)));
+  f.frown = ramp(inward - 0.5 * inner_rise, 0.02, 0.15);
   double brows_down = 0;
   for (int i : {1, 2, 3, 4, 5, 6, 7, 8}) brows_down -= dy(i) / 8;
   f.brow_shadow = ramp(brows_down, 0.03, 0.18);
