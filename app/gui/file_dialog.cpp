@@ -123,16 +123,22 @@ void FileDialog::draw(LayoutReport* layout) {
     for (const Entry& e : entries_) {
       const std::string label = (e.directory ? "[dir] " : "      ") + e.name;
       const bool selected = !e.directory && e.name == name_;
-      if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+      const bool picked = ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick);
+      if (layout) layout->item("dialog.entry." + e.name);
+      // A double click over the entry, whether or not the Selectable saw it as one: in
+      // slow frames its second press can come while the entry is still active from the
+      // first, and only the event-timed double click (click_counter.h) tells it.
+      const bool opened = ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
+      if (picked || opened) {
         if (e.directory) {
-          if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) || mode_ == Mode::folder) {
+          if (opened || mode_ == Mode::folder) {
             dir_ /= e.name;
             refresh();
             break;
           }
         } else {
           copy_text(name_, sizeof name_, e.name);
-          if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+          if (opened) {
             accept(dir_ / e.name);
             ImGui::EndChild();
             ImGui::EndPopup();

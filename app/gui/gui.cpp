@@ -3,9 +3,12 @@
 #include "gui/gui.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <glad/gl.h>
@@ -18,6 +21,7 @@
 #include "gl/gl_loader.h"
 #include "gui/app.h"
 #include "gui/chrome.h"
+#include "gui/click_counter.h"
 #include "gui/teach_fonts.h"
 #include "gui/warm_memory.h"
 #include "mien/error.h"
@@ -29,6 +33,15 @@ std::vector<std::string> g_dropped;  // filled by the GLFW drop callback, draine
 
 void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+ClickCounter g_clicks;  // double clicks from the events, not the frames (click_counter.h)
+
+void on_mouse_button(GLFWwindow* window, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  g_clicks.press(glfwGetTime(), x, y);
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
@@ -100,6 +113,7 @@ int run_app(const std::vector<std::string>& args) {
     ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w = 1.0f;
     add_teach_fonts();  // the app's font stays first; the Teach page pushes its own
     glfwSetKeyCallback(window, on_key);
+    glfwSetMouseButtonCallback(window, on_mouse_button);  // before ImGui's backend, which calls it first
     imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(window, true);
     imgui_gl = ImGui_ImplOpenGL3_Init("#version 330");
     if (!imgui_glfw || !imgui_gl) throw Error("cannot initialise Dear ImGui's GLFW/OpenGL 3 backends");
@@ -113,6 +127,8 @@ int run_app(const std::vector<std::string>& args) {
       glfwSetDropCallback(window, on_drop);
       glfwSetWindowCloseCallback(window, on_close);
       std::string title;
+      const char* delay_env = std::getenv("MIEN_TEST_FRAME_DELAY_MS");
+      const double test_frame_delay_ms = delay_env ? std::atof(delay_env) : 0.0;
       int idle_frames = 0;
       double render_ms = 0.0, swap_ms = 0.0;  // the frame before's, for the frame log (frame_log.h)
       while (!app.should_exit()) {
@@ -134,6 +150,14 @@ int run_app(const std::vector<std::string>& args) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        // A double click ImGui's frames may have missed (a widget that acts on it asks
+        // IsMouseDoubleClicked while hovered: the file dialog's entries). In 1.86 that
+        // reads the click count; MouseDoubleClicked is its older mirror.
+        if (g_clicks.take_double_click()) {
+          ImGuiIO& mouse = ImGui::GetIO();
+          mouse.MouseClickedCount[ImGuiMouseButton_Left] = 2;
+          mouse.MouseDoubleClicked[ImGuiMouseButton_Left] = true;
+        }
         events_timer.stop();
         const ImGuiIO& io = ImGui::GetIO();
         const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
@@ -161,6 +185,9 @@ int run_app(const std::vector<std::string>& args) {
           glfwSetWindowTitle(window, t.c_str());
           title = t;
         }
+        // MIEN_TEST_FRAME_DELAY_MS: every frame made that much slower, as a loaded
+        // machine makes them (the GUI test of double clicks in slow frames).
+        if (test_frame_delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(test_frame_delay_ms));
       }
       glfwSetWindowUserPointer(window, nullptr);
     }

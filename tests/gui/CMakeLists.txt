@@ -16,6 +16,8 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(kill_restore gui_kill_restore.py 240)
   # Issue 13: the edit journal is written by its own thread; the UI thread hands edits over.
   mien_gui_test(journal_thread gui_journal_thread.py 120)
+  # Issue 13: a double click in the file dialog opens the file at once, with frames 250 ms slower.
+  mien_gui_test(dialog_double_click gui_dialog_double_click.py 120)
   # Mix: the triangle / smooth warp choice changes the face, not the corners.
   mien_gui_test(mix_smooth gui_mix_smooth.py 240)
   # Auto-place (dlib) by command.
