@@ -24,7 +24,9 @@ and the 30 as the photo lands (its display copy's textures go up in steps: live_
     whose first frame with the photo also builds its page: 50 ms for the UI thread there).
     The same for the interval less the time the UI and GL threads waited for a core
     (the kernel's run delay): no frame over 100 ms of the app's own time (its work and
-    its waits, such as a disk flush on the UI thread). Should a baseline frame, with no
+    its waits, such as a disk flush on the UI thread), judged while the baselines' own
+    time stays under 50 ms (on a busy machine it holds waits that are not the app's:
+    the X server's, a second GL thread's). Should a baseline frame, with no
     job, cost more than a limit (a 130 ms one was seen at load 11), that frame's cost
     is the limit: the machine's own is not judged;
   - the issue's own criterion, none over 100 ms wall clock, judged when the machine is
@@ -106,7 +108,7 @@ def inner(mien, assets):
     print("VERDICT (the issue's criterion, no interval over %.0f ms wall clock while an 8000x8000 photo opens): %s; "
           "in Teach: %s" % (LIMIT_MS, "met, judged on a quiet attempt" if "judged" in verdicts else
                             "not judged in %d attempt(s): the machine was too busy (baselines over %.0f ms); the "
-                            "CPU and own-time checks passed" % (len(verdicts), QUIET_MS), teach_verdict))
+                            "checks that could be judged passed" % (len(verdicts), QUIET_MS), teach_verdict))
     print("PASS: large_photo")
 
 
@@ -250,8 +252,18 @@ def judge(what, judged, baselines, ui_cpu_limit=None):
     # baseline frame when that is higher, and the test says so. The same for the
     # interval less the time the UI and GL threads waited for a core (own_ms): what is
     # left is the app's own doing, its work and its waits (a disk flush, the X server).
-    for column, limit, name in ((CPU, LIMIT_MS, "cost the window"), (UI_CPU, ui_cpu_limit, "kept the UI thread busy for"),
-                                (own_ms, LIMIT_MS, "took, less the run delay,")):
+    # The own time is judged only while the baselines' own stays under QUIET_MS: the
+    # run delay subtracted is the worst single GL thread's, and on a busy machine the X
+    # server's waits are in it too (at load 12 a landing frame had 105 ms of it).
+    own_quiet = all(max(own_ms(r) for r in b) < QUIET_MS for b in baselines)
+    checks = [(CPU, LIMIT_MS, "cost the window"), (UI_CPU, ui_cpu_limit, "kept the UI thread busy for")]
+    if own_quiet:
+        checks.append((own_ms, LIMIT_MS, "took, less the run delay,"))
+    else:
+        print("not judged: the frames' own time %s (a baseline frame's own time over %.0f ms: %.1f / %.1f ms); "
+              "worst %.1f ms" % (what, QUIET_MS, *(max(own_ms(r) for r in b) for b in baselines),
+                                  max(own_ms(r) for r in judged)))
+    for column, limit, name in checks:
         value = column if callable(column) else (lambda r, c=column: r[c])
         idle = max(value(r) for b in baselines for r in b)
         if idle > limit:
