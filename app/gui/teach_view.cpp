@@ -222,12 +222,27 @@ void TeachView::draw_page(const TeachInputs& in, ImVec2 size, LayoutReport* layo
       y += rs.y + 6;
     }
   }
-  // The paragraph: wrapped to the page width.
+  // The paragraph: wrapped to the page width. On a short page (a 640x400 window) it
+  // would take the whole height and leave the figure none: there it gets at most a quarter
+  // of what is left, in a box that scrolls (the mouse wheel), and the figure the rest.
   const std::string text = paragraph(settings.step, in);
+  const float wrap_w = size.x - 2 * pad;
+  const float text_h = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap_w).y;
+  const float text_line = ImGui::GetTextLineHeight();  // a wrapped paragraph's line pitch: the box shows whole lines
+  const float max_text_h = text_line * std::max(3.0f, std::floor((origin.y + size.y - y) / 4 / text_line));
   ImGui::SetCursorScreenPos(ImVec2(origin.x + pad, y));
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x - 2 * pad);
-  ImGui::TextUnformatted(text.c_str());
-  ImGui::PopTextWrapPos();
+  if (text_h <= max_text_h) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap_w);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+  } else {
+    ImGui::BeginChild("##teach.paragraph", ImVec2(wrap_w, max_text_h), false);
+    ImGui::PushTextWrapPos(0.0f);  // the box's width, less its scroll bar
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+    if (layout) layout->item("teach.paragraph");
+  }
   y = ImGui::GetItemRectMax().y + line_h * 0.4f;
   draw->AddLine(ImVec2(origin.x + pad, y), ImVec2(origin.x + size.x - pad, y), IM_COL32(255, 255, 255, 40));
   y += 6;

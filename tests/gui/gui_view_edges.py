@@ -158,11 +158,34 @@ def small_window(mien, assets, work):
         app.quit("ctrl+q")
 
 
+def small_teach(mien, assets, work):
+    """Teach at 640x400: each step's paragraph gets at most a quarter of what the header
+    leaves (in a box that scrolls), so the figure keeps at least half of the page's
+    height; before, step 6's paragraph took the page and its two photos were drawn a
+    few pixels high."""
+    small = (640, 400)
+    args = ["--view", "teach", "--no-autosave", "--exec", "mix.set happy=1; teach.step 1"]
+    with guilib.GuiApp(mien, args, work, tag="small-teach", window=small, env=guilib.app_env(work, assets)) as app:
+        for step in range(1, 7):
+            if step > 1:
+                app.key("Next")  # PgDn
+            layout = app.wait("Teach step %d" % step, lambda l, s=step: l["texts"].get("view") == "teach"
+                              and l["values"].get("teach.step") == s and "teach.figure" in l["items"], timeout=30)
+            page, figure = layout["items"]["teach.page"], layout["items"]["teach.figure"]
+            print("640x400, Teach step %d: page %.0f px high, figure %.0f px%s" % (
+                step, page[3], figure[3], ", the paragraph in a box that scrolls" if "teach.paragraph" in layout["items"]
+                else ""))
+            if figure[3] < 0.5 * page[3]:
+                fail("at 640x400 Teach step %d leaves its figure %.0f of the page's %.0f px" % (step, figure[3], page[3]))
+        app.quit("ctrl+q")
+
+
 def inner(mien, assets):
     work = guilib.work_dir("edges")
     place_and_zoom(mien, assets, work)
     numbers_and_contours(mien, assets, work)
     small_window(mien, assets, work)
+    small_teach(mien, assets, work)
     shutil.rmtree(work, ignore_errors=True)
     print("PASS")
 
