@@ -13,9 +13,19 @@
 #include "mien/error.h"
 #include "mien/image_preview.h"
 #include "mien/paths.h"
+#include "mien/pixel_memory.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
+namespace {
+
+/// A photo's pixel memory is faulted in ahead of its decode from this size on, and its
+/// progress is this share of the open's bar (the decode the rest up to 0.9): at 192 MB
+/// it takes 250-400 ms, the test photo's decode 130-170 ms, a 30 MB JPEG's 1.1 s.
+constexpr double kReserveMinMb = 32.0;
+constexpr double kReserveShare = 0.15;
+
+}  // namespace
 
 void App::poll_jobs() {
   const std::optional<JobOutcome> out = job.poll();
@@ -83,6 +93,22 @@ void App::open_photo_in_background(const fs::path& photo, std::function<void()> 
     // JPEG is the part decoded.
     const double mb = static_cast<double>(bytes.size()) / 1e6;
     const bool png = info.format == ImageFormat::png;
+    // The photo's pixel memory first, with its progress: on this VM faulting in 192 MB
+    // of fresh memory takes 250-400 ms (mien/pixel_memory.h), which the decoder's own
+    // allocation spent before its first row while the bar sat at 0. Freed here, the
+    // same pages go to the decoder's allocation at once (20-25 ms).
+    const int pixel_channels = std::max(1, info.channels);
+    const double pixel_mb = static_cast<double>(info.width) * info.height * pixel_channels / 1e6;
+    const double reserved_share = pixel_mb >= kReserveMinMb ? kReserveShare : 0.0;
+    if (reserved_share > 0) {
+      const Image reserved = allocate_image(info.width, info.height, pixel_channels, [&](double f) {
+        char text[160];
+        std::snprintf(text, sizeof text, "reserving memory for %s: %.0f of %.0f MB", name.c_str(), f * pixel_mb, pixel_mb);
+        c.progress(png ? -1.0 : reserved_share * f, text);
+        return !c.cancelled();
+      });
+      if (c.cancelled()) return {};
+    }
     auto image = std::make_shared<Image>(decode_image(bytes, photo.string(), 0, [&](double f) {
       char text[160];
       if (png)  // read whole, then inflated: the fraction says nothing about the rest
@@ -90,7 +116,7 @@ void App::open_photo_in_background(const fs::path& photo, std::function<void()> 
                       info.width, info.height, mb);
       else
         std::snprintf(text, sizeof text, "decoding %s: %.1f of %.1f MB", name.c_str(), f * mb, mb);
-      c.progress(png ? -1.0 : 0.9 * f, text);
+      c.progress(png ? -1.0 : reserved_share + (0.9 - reserved_share) * f, text);
       return !c.cancelled();
     }));
     if (c.cancelled()) return {};

@@ -11,7 +11,7 @@
 
 #include "mien/assert.h"
 #include "mien/error.h"
-#include "pixel_memory.h"
+#include "mien/pixel_memory.h"
 
 namespace mien::jpeg {
 namespace {
@@ -157,7 +157,7 @@ bool run(Job& job, ErrorManager& err, ProgressManager& pm) {
   const int components = cinfo.output_components;
   bool allocated = true;
   try {
-    *job.out = allocate_image(width, height, components);  // pages faulted in bulk: pixel_memory.h
+    *job.out = allocate_image(width, height, components);  // in huge pages: mien/pixel_memory.h
   } catch (const std::bad_alloc&) {
     allocated = false;
   }

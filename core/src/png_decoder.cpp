@@ -11,7 +11,7 @@
 
 #include "mien/assert.h"
 #include "mien/error.h"
-#include "pixel_memory.h"
+#include "mien/pixel_memory.h"
 
 namespace mien::png {
 namespace {
@@ -113,7 +113,7 @@ bool run(Job& job, Errors& errors) {
   const int channels = static_cast<int>(png_get_channels(png, info));
   bool allocated = true;
   try {
-    *job.out = allocate_image(width, height, channels);  // pages faulted in bulk: pixel_memory.h
+    *job.out = allocate_image(width, height, channels);  // in huge pages: mien/pixel_memory.h
   } catch (const std::bad_alloc&) {
     allocated = false;
   }

@@ -11,6 +11,8 @@
 // memory for them (measured at load 3.5-4.5). The pixels are zero, as Image(w, h, c)
 // makes them: a decoder that stops early or skips a pixel still leaves defined memory.
 
+#include <functional>
+
 #include "mien/image.h"
 
 namespace mien {
@@ -19,5 +21,12 @@ namespace mien {
 /// block's 2 MB-aligned inside); otherwise, and for small images, Image(w, h, c)
 /// itself. std::bad_alloc as Image(w, h, c).
 Image allocate_image(int width, int height, int channels);
+
+/// The same, zero-filled in 32 steps, `progress` told the fraction done after each;
+/// when it returns false the fill stops and the result is an empty Image. Freed, the
+/// block's pages are taken again at once by the next allocation of its size: 20-25 ms
+/// instead of 250-400 ms for 192 MB here, which lets the app fault a photo's memory in
+/// with its progress shown before the decoder allocates it (app/gui/app_jobs.cpp).
+Image allocate_image(int width, int height, int channels, const std::function<bool(double)>& progress);
 
 }  // namespace mien
