@@ -172,7 +172,7 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // Angry and disgusted differ where Ekman & Friesen tell them apart: angry lowers the
   // brows hard (0.40 base at the inner ends, 0.18 inward) and presses the lips thin against a raised
   // chin under narrowed, tense eyes (AU7: the lower lids up, the upper lids a little down
-  // under the lowered brows; a glare, AU5, read less angry to both recognisers)
+  // under the lowered brows, held up by a slight glare, 0.3 AU5; a full glare, 0.6-0.7 AU5, read less angry to both recognisers)
   // (AU23 + AU17); disgusted raises the upper lip as a block (AU10: the Cupid's bow,
   // the centre and the inner lip line together, so it does not come to a point under
   // the nose), wrinkles the nose and lifts the lower lids (AU9), the corners a little
@@ -180,7 +180,7 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // (AU15): angry's pressed lips in a bitter, down-turned mouth, fear's stretched, open
   // mouth turned down (the grimace of horror); without it both read mostly as neutral
   // to both recognisers (assets/training/README.md). Fourth round (issue 8): angry's
-  // eyes less squeezed (AU7 1.6 -> 1.2) with a touch of AU9's procerus pull on the inner
+  // eyes less squeezed (AU7 1.6 -> 1.2, with AU5 0.3: the glare) and a touch of AU9's procerus pull on the inner
   // brows, fear's inner brows higher and knit harder and its lips stretched wider,
   // disgust's nose wrinkle and upper lip raise stronger (1.8 AU9 + 1.8 AU10). Intensities
   // were set with the observer at 1, both recognisers (docs/evaluation.md section 7),
@@ -188,8 +188,8 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // still grows along every slider (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 1.5}, {4, 0.55}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
-      {2, {{4, 1.2}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
-      {3, {{1, 1.6}, {2, 0.2}, {4, 1.0}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.6}, {26, 0.5}}},
+      {2, {{4, 1.2}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
+      {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.6}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.0}}},
       {5, {{9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},
   };

@@ -6,6 +6,7 @@
 #include "mien/error.h"
 #include "mien/expression_texture.h"
 #include "mien/fold_limit.h"
+#include "mien/lid_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
 #include "mien/schema.h"
@@ -71,7 +72,8 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 }
 
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
-  const Shape points = model.synthesize(rig.neutral, emotion);
+  // A squint narrows the eye but never shuts it (lid_limit.h).
+  const Shape points = limit_lid_closure(rig.neutral, model.synthesize(rig.neutral, emotion));
   // Lips that would pass through each other on this face are held where they touch.
   // The triangle mode keeps its own mesh (the FCPs and the derived points) from folding;
   // the smooth mode the paper's mesh over the FCPs (its dense mesh follows a smooth field).

@@ -186,7 +186,7 @@ TEST_CASE("plausible range: every bundled model, every emotion over the range an
                  << ", largest move " << tally.largest << " base, largest step " << tally.largest_step
                  << " base, rough steps " << tally.rough << ", back steps " << tally.backsteps << " (beyond the slack "
                  << tally.not_monotone << ")"
-                 << ", limited by the fold limiter " << tally.limited);
+                 << ", limited by the fold or lid limiter " << tally.limited);
     CHECK(tally.folded == 0);
     if (kind == "rbn1") {
       // The paper's RBN1 swings between its neutral and its first happy degree (0.6): its
