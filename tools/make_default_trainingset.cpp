@@ -181,13 +181,13 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // mouth turned down (the grimace of horror); without it both read mostly as neutral
   // to both recognisers (assets/training/README.md). Fourth round (issue 8): angry's
   // eyes less squeezed (AU7 1.6 -> 1.2, with AU5 0.3: the glare) and a touch of AU9's procerus pull on the inner
-  // brows, fear's inner brows higher and knit harder and its lips stretched wider,
+  // brows, sad's and fear's inner brows higher and knit harder, fear's lips stretched wider,
   // disgust's nose wrinkle and upper lip raise stronger (1.8 AU9 + 1.8 AU10). Intensities
   // were set with the observer at 1, both recognisers (docs/evaluation.md section 7),
   // and kept where the fold limiter leaves a typical face alone and the texture's ink
   // still grows along every slider (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 1.5}, {4, 0.55}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
+      {1, {{1, 1.8}, {4, 0.7}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
       {2, {{4, 1.2}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
       {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.6}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.0}}},
