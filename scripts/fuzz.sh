@@ -23,7 +23,8 @@ fi
 
 if [ -z "${MIEN_FUZZ_NO_BUILD:-}" ]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-    -DCMAKE_CXX_COMPILER=clang++ -DMIEN_FUZZ=ON -DMIEN_BUILD_APP=OFF -DMIEN_BUILD_BENCH=OFF > /dev/null
+    -DCMAKE_CXX_COMPILER=clang++ -DMIEN_FUZZ=ON -DMIEN_BUILD_APP=OFF -DMIEN_BUILD_BENCH=OFF \
+    -DCMAKE_UNITY_BUILD=ON > /dev/null  # as setup.sh: batches of 8 files, half the compile time
   cmake --build "$build" --target mien_fuzz_targets
 fi
 

@@ -34,6 +34,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build=${MIEN_BUILD_DIR:-build}
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+# A unity build (CMake compiles each target's files in batches of 8 as one translation
+# unit): the headers every file includes are parsed once a batch, and a cold build takes
+# about half the compiler time (measured: README.md, "Building"). For editing the code
+# configure a build directory of your own without it: one changed file then rebuilds alone.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON
 cmake --build "$build"
 echo "mien setup: built $build/mien"

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <cstdlib>
 #include <unistd.h>
@@ -23,6 +24,11 @@ inline std::optional<std::filesystem::path> shared_data() {
 
 inline std::filesystem::path assets() { return MIEN_TEST_ASSETS; }
 inline std::filesystem::path source_dir() { return MIEN_TEST_SOURCE_DIR; }
+
+/// Writes `text` to `p` byte for byte (binary: no newline translation).
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 /// A fresh, empty temporary directory for one test.
 inline std::filesystem::path temp_dir(const std::string& name) {

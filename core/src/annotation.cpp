@@ -10,6 +10,7 @@
 #include "mien/error.h"
 #include "mien/json_reader.h"
 #include "mien/paths.h"
+#include "mien/schema.h"
 #include "annotation_json.h"
 #include "text_parsing.h"
 
@@ -20,8 +21,6 @@ namespace mien {
 namespace {
 
 constexpr std::size_t kFcp30Count = 30;
-constexpr std::size_t kIbug68Count = 68;
-constexpr std::size_t kFrl189Count = 189;
 
 // .pts files put pixel centres at integers; mien puts them at +0.5. The conversion
 // happens in read_pts and write_pts only.

@@ -79,7 +79,7 @@ std::string edit_payload(const Shape& from, const Shape& to) {
 }
 
 /// A small cursor over one payload.
-struct Reader {
+struct JournalReader {
   std::string_view s;
   bool word(std::string_view w) {
     if (s.substr(0, w.size()) != w) return false;
@@ -102,7 +102,7 @@ struct Reader {
 };
 
 bool apply_base(std::string_view payload, Shape& out) {
-  Reader r{payload};
+  JournalReader r{payload};
   std::size_t n = 0;
   if (!r.word("base ") || !r.count(n, kMaxPoints)) return false;
   Shape pts(n);
@@ -114,7 +114,7 @@ bool apply_base(std::string_view payload, Shape& out) {
 }
 
 bool apply_edit(std::string_view payload, Shape& state) {
-  Reader r{payload};
+  JournalReader r{payload};
   std::size_t n = 0;
   if (!r.word("edit ") || !r.count(n, kMaxPoints)) return false;
   Shape next = state;

@@ -12,6 +12,7 @@
 #include "mien/schema.h"
 #include "lid_raise.h"
 #include "skin_relief.h"
+#include "smoothstep.h"
 
 namespace mien {
 
@@ -101,10 +102,7 @@ std::array<double, 10> brow_heights(const Shape& s) {
   return y;
 }
 
-double smoothstep(double a, double b, double x) {
-  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
+using detail::smoothstep;
 
 /// Horizontal forehead lines (AU1+2), drawn as a real forehead folds: three or four
 /// furrows at irregular spacing above the brows, each following the brow arch (the

@@ -6,6 +6,7 @@
 
 #include "mien/face_frame.h"
 #include "mien/schema.h"
+#include "smoothstep.h"
 
 namespace mien::detail {
 
@@ -20,11 +21,6 @@ constexpr std::array<EyePoints, 2> kEyes = {EyePoints{10, 11, 12, 13}, EyePoints
 /// At a full smile the lower lid's middle rises this far (base units): about a quarter
 /// of an open eye's height (0.28 base on the London faces).
 constexpr double kFullRaise = 0.07;
-
-double smoothstep(double a, double b, double x) {
-  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
 
 /// An eye in its own frame: u from the outer (0) to the inner corner (1), v across in
 /// pixels, positive toward the cheek; each lid a parabola through its FCP.

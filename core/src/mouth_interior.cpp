@@ -7,6 +7,7 @@
 #include "mien/schema.h"
 #include "mien/assert.h"
 #include "mien/smooth_warp.h"
+#include "smoothstep.h"
 
 namespace mien {
 namespace {
@@ -43,10 +44,7 @@ constexpr std::array<double, 6> kUpperTeethArc = {0.0, 8.5, 15.0, 22.5, 29.5, 36
 constexpr std::array<double, 6> kLowerTeethArc = {0.0, 5.4, 11.3, 18.3, 25.3, 32.3};
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
-double smoothstep(double a, double b, double x) {
-  const double t = clamp01((x - a) / (b - a));
-  return t * t * (3.0 - 2.0 * t);
-}
+using detail::smoothstep;
 double luma(const Rgb& c) { return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]; }
 Rgb scale(const Rgb& c, double k) { return {c[0] * k, c[1] * k, c[2] * k}; }
 Rgb mix(const Rgb& a, const Rgb& b, double t) {

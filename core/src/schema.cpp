@@ -15,11 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-// Source layouts a schema maps from, and how many points each has.
-constexpr int kIbug68Count = 68;
-constexpr int kFrl189Count = 189;
-
-struct Reader {
+struct SchemaReader {
   std::string file;
 
   [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
@@ -66,7 +62,7 @@ Schema Schema::parse(const std::string& text, const std::string& file) {
 }
 
 Schema Schema::from_document(const nlohmann::json& doc, const std::string& file) {
-  const Reader r{file};
+  const SchemaReader r{file};
   if (!doc.is_object()) r.fail("", "expected a JSON object");
   if (r.string_member(doc, "format", "") != "mien-schema") r.fail("", "\"format\" is not \"mien-schema\"");
   if (int v = r.int_member(doc, "version", ""); v != 1)

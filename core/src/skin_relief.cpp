@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mien/face_frame.h"
+#include "smoothstep.h"
 
 namespace mien::detail {
 
@@ -14,10 +15,6 @@ namespace {
 constexpr double kNoise = 0.01;
 constexpr int kBrowLInner = 4, kBrowRInner = 5, kBrowLOuter = 0, kBrowROuter = 9;
 
-double smoothstep(double a, double b, double x) {
-  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
 
 double luma_of(const Image& photo, int x, int y) {
   if (photo.channels < 3) return photo.at(x, y, 0);

@@ -33,7 +33,7 @@ struct IsolatedDirs {
   fs::path dir;
 };
 
-AppOptions options(std::vector<std::string> files) {
+AppOptions queue_options(std::vector<std::string> files) {
   AppOptions o;
   o.files = std::move(files);
   o.autosave_prompt = false;
@@ -41,7 +41,7 @@ AppOptions options(std::vector<std::string> files) {
   return o;
 }
 
-Shape bundled_points() { return read_annotation(asset_path(kDefaultFacePoints)).points; }
+Shape bundled_face_points() { return read_annotation(asset_path(kDefaultFacePoints)).points; }
 
 /// Three copies of the bundled photo named as London photos, without annotations.
 std::vector<std::string> three_photos(const fs::path& dir) {
@@ -58,7 +58,7 @@ std::vector<std::string> three_photos(const fs::path& dir) {
 TEST_CASE("App queue: several photos are a queue; stepping saves the face left, states and counter follow") {
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-queue-step");
-  App app(options(three_photos(dir)));
+  App app(queue_options(three_photos(dir)));
   REQUIRE(app.state.queue.size() == 3);
   CHECK(app.state.queue.current() == 0);
   CHECK(app.state.face.image_path == dir / "001_neutral.jpg");
@@ -70,13 +70,13 @@ TEST_CASE("App queue: several photos are a queue; stepping saves the face left, 
   CHECK_FALSE(fs::exists(dir / "001_neutral.fcp.json"));  // not yet: saved on moving on
   REQUIRE(app.commands.run("queue.next"));
   CHECK(fs::exists(dir / "001_neutral.fcp.json"));
-  CHECK(read_annotation(dir / "001_neutral.fcp.json").points == bundled_points());
+  CHECK(read_annotation(dir / "001_neutral.fcp.json").points == bundled_face_points());
   CHECK(app.state.queue.current() == 1);
   CHECK(app.state.edit.points.empty());
   CHECK_FALSE(app.state.undo.can_undo());  // undo never reaches into the face left
 
   // Three points on face 2: partly placed, saved on moving back.
-  const Shape all = bundled_points();
+  const Shape all = bundled_face_points();
   const Shape three(all.begin(), all.begin() + 3);
   app.record("place");
   app.state.edit.points = three;
@@ -84,7 +84,7 @@ TEST_CASE("App queue: several photos are a queue; stepping saves the face left, 
   CHECK(app.state.queue.item(1).state == FaceState::partly);
   REQUIRE(app.commands.run("queue.previous"));
   CHECK(read_annotation(dir / "001_smile.fcp.json").points == three);
-  CHECK(app.state.edit.points == bundled_points());  // face 1 reopened from its file
+  CHECK(app.state.edit.points == bundled_face_points());  // face 1 reopened from its file
   CHECK(app.state.queue.counter_text() == "1 of 3 done");
   REQUIRE(app.commands.run("queue.previous"));  // at the first: stays there
   CHECK(app.state.queue.current() == 0);
@@ -92,13 +92,13 @@ TEST_CASE("App queue: several photos are a queue; stepping saves the face left, 
   // Start from the previous face's points.
   REQUIRE(app.commands.run("queue.start-from", "previous"));
   REQUIRE(app.commands.run("queue.go", "3"));
-  CHECK(app.state.edit.points == bundled_points());
+  CHECK(app.state.edit.points == bundled_face_points());
   CHECK(app.state.face_dirty());  // an edit (undoable), not yet saved
   CHECK(app.state.undo.can_undo());
   REQUIRE(app.commands.run("queue.review"));
   CHECK(app.state.queue.item(2).state == FaceState::reviewed);
   REQUIRE(app.commands.run("queue.next"));  // at the end: saved and still counted
-  CHECK(read_annotation(dir / "002_neutral.fcp.json").points == bundled_points());
+  CHECK(read_annotation(dir / "002_neutral.fcp.json").points == bundled_face_points());
   CHECK(app.state.queue.counter_text() == "2 of 3 done");
   app.commands.run("queue.go", "9");
   CHECK(app.state.messages.pending_error.find("expected 1 to 3") != std::string::npos);
@@ -111,7 +111,7 @@ TEST_CASE("App queue: in a read-only folder the face left is saved in the state 
   const auto photos = three_photos(dir);
   fs::permissions(dir, fs::perms::owner_write, fs::perm_options::remove);
   {
-    App app(options(photos));
+    App app(queue_options(photos));
     REQUIRE(app.commands.run("file.import-points", asset_path(kDefaultFacePoints).string()));
     REQUIRE(app.commands.run("queue.next"));
     CHECK(app.state.messages.pending_error.empty());
@@ -126,7 +126,7 @@ TEST_CASE("App queue: a folder on the command line; batch export as pts, csv (re
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-queue-export");
   three_photos(dir);
-  App app(options({dir.string()}));
+  App app(queue_options({dir.string()}));
   REQUIRE(app.state.queue.size() == 3);
   REQUIRE(app.commands.run("file.import-points", asset_path(kDefaultFacePoints).string()));
   REQUIRE(app.commands.run("queue.next"));
@@ -137,12 +137,12 @@ TEST_CASE("App queue: a folder on the command line; batch export as pts, csv (re
   CHECK(app.state.messages.pending_error.empty());
   const FaceSet set = FaceSet::load(dir / "out");
   REQUIRE(set.records().size() == 2);  // 002_neutral has no points: skipped
-  CHECK(set.find("001", "neutral", "mien")->points == bundled_points());
-  CHECK(set.find("001", "smile", "mien")->points == bundled_points());
+  CHECK(set.find("001", "neutral", "mien")->points == bundled_face_points());
+  CHECK(set.find("001", "smile", "mien")->points == bundled_face_points());
 
   REQUIRE(app.commands.run("queue.export-pts", (dir / "pts").string()));
   REQUIRE(app.job.wait());
-  CHECK(read_fcp30(dir / "pts" / "001_smile.pts") == bundled_points());
+  CHECK(read_fcp30(dir / "pts" / "001_smile.pts") == bundled_face_points());
   CHECK_FALSE(fs::exists(dir / "pts" / "002_neutral.pts"));
 
   REQUIRE(app.commands.run("queue.export-set", (dir / "sets" / "dataset.json").string()));
@@ -151,7 +151,7 @@ TEST_CASE("App queue: a folder on the command line; batch export as pts, csv (re
   REQUIRE(ts.subjects.size() == 1);
   CHECK(ts.subjects[0].id == "001");
   CHECK(ts.subjects[0].neutral_path == fs::path("../001_neutral.fcp.json"));  // relative to the set
-  CHECK(ts.subjects[0].neutral.points == bundled_points());
+  CHECK(ts.subjects[0].neutral.points == bundled_face_points());
   REQUIRE(ts.subjects[0].expressive.size() == 1);
   CHECK_FALSE(ts.subjects[0].expressive[0].labelled);
   // And the set opens as a queue of its photos.
@@ -167,7 +167,7 @@ TEST_CASE("queue export: names, an unknown format, and Cancel writes no CSV") {
   CHECK(subject_and_expression("_x.png") == std::pair<std::string, std::string>("_x", "neutral"));
   CHECK_THROWS_AS(export_queue({}, "xml", "out", Schema::fcp30()), UsageError);
   const fs::path dir = mien::test::temp_dir("queue-export-cancel");
-  write_annotation(dir / "a.fcp.json", Annotation{bundled_points(), "a.jpg"});
+  write_annotation(dir / "a.fcp.json", Annotation{bundled_face_points(), "a.jpg"});
   const QueueExportReport r = export_queue({{dir / "a.jpg", dir / "a.fcp.json"}}, "csv", dir / "x.csv", Schema::fcp30(),
                                            [](std::size_t, std::size_t, const std::string&) { return false; });
   CHECK(r.cancelled);
@@ -198,7 +198,7 @@ TEST_CASE("App: a large photo opens in a background job, drawn from its reduced 
   }
   save_png(dir / "big.png", big);  // noise does not compress: well over 1 MB
   REQUIRE(is_large_photo_file(dir / "big.png"));
-  AppOptions o = options({});
+  AppOptions o = queue_options({});
   o.no_default_face = true;
   App app(o);
   app.open_path(dir / "big.png");
@@ -247,7 +247,7 @@ TEST_CASE("App: a large JPEG is open on its 1/4 preview at once; points placed o
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-large-jpeg");
   const fs::path photo = write_big_jpeg(dir, "big.jpg");
-  AppOptions o = options({});
+  AppOptions o = queue_options({});
   o.no_default_face = true;
   App app(o);
   app.open_photo_in_background(photo);
@@ -281,7 +281,7 @@ TEST_CASE("App: cancelling a large JPEG's load closes its preview") {
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-large-cancel");
   const fs::path photo = write_big_jpeg(dir, "big.jpg");
-  AppOptions o = options({});
+  AppOptions o = queue_options({});
   o.no_default_face = true;
   App app(o);
   app.open_photo_in_background(photo);

@@ -24,7 +24,7 @@ using mien::test::IsolatedConfig;
 
 namespace {
 
-AppOptions options(std::vector<std::string> files = {}) {
+AppOptions training_options(std::vector<std::string> files = {}) {
   AppOptions o;
   o.files = std::move(files);
   o.autosave_prompt = false;
@@ -66,7 +66,7 @@ TEST_CASE("App: three London smiles labelled happy=1 train on the panel's defaul
   if (!data) return;
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-smiles");
-  App app(options());
+  App app(training_options());
   CHECK(app.train_panel.kind == "additive");  // the documented defaults
   CHECK(app.train_panel.automatic_sigma);
   CHECK(app.train_panel.average_duplicates);
@@ -104,7 +104,7 @@ TEST_CASE("App: quitting with an unsaved trained model asks; the bundled model i
   if (!data) return;
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-model-quit");
-  App app(options());
+  App app(training_options());
   smiles_set(app, *data, dir, {"006", "008"});
   REQUIRE(app.commands.run("train.save-as", (dir / "training.json").string()));
   REQUIRE(app.commands.run("train.run"));
@@ -138,7 +138,7 @@ TEST_CASE("App: Mix and Teach warp the subject's neutral after Annotate opened i
   if (!data) return;
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-mix-neutral");
-  App app(options());  // the bundled face is open first
+  App app(training_options());  // the bundled face is open first
   smiles_set(app, *data, dir, {"004"});
   const Shape neutral_points = app.state.edit.training.subjects[0].neutral.points;
 
@@ -169,7 +169,7 @@ TEST_CASE("App: Ctrl+S saves what the current view edits and nothing else") {
   if (!data) return;
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-save-view");
-  App app(options());
+  App app(training_options());
   smiles_set(app, *data, dir, {"009"});
   app.open_training_photo(0, 0);
   app.commands.run("edit.remove-last-point");
@@ -199,7 +199,7 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-ctrl-d");
   fs::copy_file(asset_path(kDefaultFace), dir / "face.jpg");
-  App app(options({(dir / "face.jpg").string()}));
+  App app(training_options({(dir / "face.jpg").string()}));
   REQUIRE(app.state.edit.points.empty());
   app.on_key(GLFW_KEY_D, kModControl);
   app.dispatch_keys(false, false);
@@ -220,7 +220,7 @@ TEST_CASE("App: the status statistics count the points as they are placed") {
   IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-status");
   fs::copy_file(asset_path(kDefaultFace), dir / "face.jpg");
-  App app(options({(dir / "face.jpg").string()}));
+  App app(training_options({(dir / "face.jpg").string()}));
   CHECK(status_statistics(app).rfind("points 0/30  |  frame", 0) == 0);
   CHECK(app.state.messages.status == "opened face.jpg");  // no count to go stale
   REQUIRE(app.commands.run("file.import-points", asset_path(kDefaultFacePoints).string()));

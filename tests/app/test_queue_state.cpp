@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Shape points(std::size_t n, double shift = 0.0) {
+Shape shifted_points(std::size_t n, double shift = 0.0) {
   Shape s;
   for (std::size_t i = 0; i < n; ++i) s.push_back(Vec2(10.0 + static_cast<double>(i) + shift, 20.0 + 3.0 * static_cast<double>(i)));
   return s;
@@ -32,7 +32,7 @@ fs::path folder_of_faces(const std::string& name) {
   const fs::path dir = mien::test::temp_dir(name);
   for (const char* stem : {"a", "b", "c", "d"}) std::ofstream(dir / (std::string(stem) + ".jpg")) << "x";
   for (const char* stem : {"a", "b", "c"})
-    write_annotation(dir / (std::string(stem) + ".fcp.json"), Annotation{points(30), std::string(stem) + ".jpg"});
+    write_annotation(dir / (std::string(stem) + ".fcp.json"), Annotation{shifted_points(30), std::string(stem) + ".jpg"});
   return dir;
 }
 
@@ -89,7 +89,7 @@ TEST_CASE("Queue states: a state recorded for other points is not applied; a dam
     REQUIRE(QueueStateFile().save(q).empty());
   }
   // Another program moves b's points: "reviewed" was about the old ones.
-  write_annotation(dir / "b.fcp.json", Annotation{points(30, 2.0), "b.jpg"});
+  write_annotation(dir / "b.fcp.json", Annotation{shifted_points(30, 2.0), "b.jpg"});
   FaceQueue q = FaceQueue::from_folder(dir, Schema::fcp30());
   CHECK(QueueStateFile().restore(q) == 1);
   CHECK(q.item(0).state == FaceState::auto_placed);
@@ -160,7 +160,7 @@ TEST_CASE("App: quitting with three unsaved documents asks once; Save all asks f
   App app(o);
   REQUIRE(app.state.face.has_image());
   app.record("place");
-  app.state.edit.points = points(30);  // the annotation: saved beside the photo without a question
+  app.state.edit.points = shifted_points(30);  // the annotation: saved beside the photo without a question
   app.points_changed();
   app.state.training_doc.loaded = true;  // a training set never saved: its file is asked for
   app.state.edit.training = read_training_set(asset_path(kDefaultTrainingSet), Schema::fcp30());

@@ -15,6 +15,9 @@
 
 namespace mien::test {
 
+/// The FCP30 index of a schema point name ("lip.inner.upper").
+inline int fcp(const char* name) { return Schema::fcp30().index_of(name); }
+
 inline constexpr std::array<std::array<double, 2>, 30> kMeanNeutralFraction = {{
     {0.3603, 0.4190}, {0.3736, 0.3935}, {0.4112, 0.3818}, {0.4462, 0.3889}, {0.4662, 0.3958},
     {0.5319, 0.3956}, {0.5517, 0.3888}, {0.5862, 0.3817}, {0.6249, 0.3931}, {0.6396, 0.4175},

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using mien::test::write_text;
 
 /// Points with "ugly" doubles (full 53-bit mantissas), so round trips test every digit.
 Shape random_points(std::size_t n, unsigned seed) {

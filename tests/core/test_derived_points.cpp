@@ -21,7 +21,7 @@ using namespace mien;
 
 namespace {
 
-std::size_t fcp(const char* name) { return static_cast<std::size_t>(Schema::fcp30().index_of(name)); }
+using mien::test::fcp;
 
 const DerivedPoint& named(const std::vector<DerivedPoint>& all, const std::string& name) {
   const auto it = std::find_if(all.begin(), all.end(), [&](const DerivedPoint& p) { return p.name == name; });

@@ -16,16 +16,13 @@
 #include "mien/paths.h"
 #include "mien/synthesis.h"
 #include "test_common.h"
+#include "core/emotion_vectors.h"
 
 using namespace mien;
 
 namespace {
 
-EmotionVector single(std::size_t e, double t) {
-  EmotionVector v{};
-  v[e] = t;
-  return v;
-}
+using mien::test::single;
 
 /// Sum of the layer's alpha, in units of one fully opaque pixel: how much ink it has.
 /// folds_only: only the folds' black and white pixels (not the raised lids' colours).

@@ -21,7 +21,7 @@ namespace {
 
 /// libjpeg's encoder, with its default error handler (exit on error: fine in a test
 /// that only encodes pictures it made). `components` 3 (RGB in) or 4 (CMYK in).
-std::string encode(const Image& picture, bool progressive, int quality = 95) {
+std::string encode_jpeg(const Image& picture, bool progressive, int quality = 95) {
   jpeg_compress_struct cinfo{};
   jpeg_error_mgr err{};
   cinfo.err = jpeg_std_error(&err);
@@ -70,7 +70,7 @@ TEST_CASE("jpeg: the file that made stb_image abort (a bad Huffman table) is a F
 
 TEST_CASE("jpeg: a progressive file decodes to the baseline file's pixels, with progress through its scans") {
   const Image picture = gradient(96, 80);
-  const std::string baseline = encode(picture, false), progressive = encode(picture, true);
+  const std::string baseline = encode_jpeg(picture, false), progressive = encode_jpeg(picture, true);
   REQUIRE(baseline != progressive);
   // The same quantised coefficients, only entropy-coded differently: the same pixels.
   const Image from_baseline = mien::decode_image(baseline, "b.jpg");
@@ -109,7 +109,7 @@ TEST_CASE("jpeg: a progressive file decodes to the baseline file's pixels, with 
 }
 
 TEST_CASE("jpeg: more than 1000 scans is refused as corrupt, without decoding them all") {
-  const std::string progressive = encode(gradient(32, 32), true);
+  const std::string progressive = encode_jpeg(gradient(32, 32), true);
   const std::size_t last_scan = progressive.rfind("\xff\xda"), end = progressive.rfind("\xff\xd9");
   REQUIRE(last_scan != std::string::npos);
   REQUIRE(end > last_scan);
@@ -130,7 +130,7 @@ TEST_CASE("jpeg: CMYK with Adobe's inverted inks comes out as RGB") {
   Image cmyk(32, 16, 4, 255);
   for (int y = 0; y < 16; ++y)
     for (int x = 16; x < 32; ++x) cmyk.at(x, y, 1) = 0;
-  const std::string bytes = encode(cmyk, false, 100);
+  const std::string bytes = encode_jpeg(cmyk, false, 100);
   const mien::ImageInfo info = mien::read_image_info(bytes, "cmyk.jpg");
   CHECK(info.channels == 3);
   const Image rgb = mien::decode_image(bytes, "cmyk.jpg");

@@ -19,7 +19,7 @@ using nlohmann::json;
 
 namespace {
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using mien::test::write_text;
 
 /// The message of the FileError `f` throws ("" when it throws nothing).
 template <typename F>

@@ -63,14 +63,14 @@ void check_delaunay(const std::vector<Vec2>& v, const std::vector<Triangle>& tri
   CHECK(violations == 0);
 }
 
-std::string write_text(const std::string& name, const std::string& text) {
+std::string write_temp_text(const std::string& name, const std::string& text) {
   static const auto dir = mien::test::temp_dir("mesh");
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
 }
 
-std::string error_of(const std::string& path, std::size_t vertex_count) {
+std::string triangles_error(const std::string& path, std::size_t vertex_count) {
   try {
     mien::read_triangles(path, vertex_count);
   } catch (const mien::FileError& e) {
@@ -259,19 +259,19 @@ TEST_CASE("mesh: face meshes of every real London neutral face") {
 }
 
 TEST_CASE("mesh: triangle files") {
-  const auto good = write_text("good.txt", "# three triangles\n0 1 2\n\n  2 3 0  # trailing comment\r\n1\t3 2\n");
+  const auto good = write_temp_text("good.txt", "# three triangles\n0 1 2\n\n  2 3 0  # trailing comment\r\n1\t3 2\n");
   CHECK(mien::read_triangles(good, 4) == std::vector<Triangle>{{0, 1, 2}, {2, 3, 0}, {1, 3, 2}});
-  CHECK(error_of(write_text("a.txt", "0 1 2\n0 1 x\n"), 4).find("line 2: expected three vertex indices") !=
+  CHECK(triangles_error(write_temp_text("a.txt", "0 1 2\n0 1 x\n"), 4).find("line 2: expected three vertex indices") !=
         std::string::npos);
-  CHECK(error_of(write_text("b.txt", "0 1\n"), 4).find("line 1: expected three") != std::string::npos);
-  CHECK(error_of(write_text("c.txt", "0 1 2 3\n"), 4).find("line 1: more than three") != std::string::npos);
-  CHECK(error_of(write_text("d.txt", "\n\n0 1 4\n"), 4).find("line 3: vertex index 4 is out of range (the mesh has 4 vertices)") !=
+  CHECK(triangles_error(write_temp_text("b.txt", "0 1\n"), 4).find("line 1: expected three") != std::string::npos);
+  CHECK(triangles_error(write_temp_text("c.txt", "0 1 2 3\n"), 4).find("line 1: more than three") != std::string::npos);
+  CHECK(triangles_error(write_temp_text("d.txt", "\n\n0 1 4\n"), 4).find("line 3: vertex index 4 is out of range (the mesh has 4 vertices)") !=
         std::string::npos);
-  CHECK(error_of(write_text("e.txt", "0 -1 2\n"), 4).find("line 1: vertex index -1") != std::string::npos);
-  CHECK(error_of(write_text("f.txt", "0 2 2\n"), 4).find("line 1: a triangle needs three different") !=
+  CHECK(triangles_error(write_temp_text("e.txt", "0 -1 2\n"), 4).find("line 1: vertex index -1") != std::string::npos);
+  CHECK(triangles_error(write_temp_text("f.txt", "0 2 2\n"), 4).find("line 1: a triangle needs three different") !=
         std::string::npos);
-  CHECK(error_of(write_text("g.txt", "# nothing\n"), 4).find("no triangles") != std::string::npos);
-  CHECK(error_of(write_text("h.txt", "0 1 2.5\n"), 4).find("line 1: expected three") != std::string::npos);
+  CHECK(triangles_error(write_temp_text("g.txt", "# nothing\n"), 4).find("no triangles") != std::string::npos);
+  CHECK(triangles_error(write_temp_text("h.txt", "0 1 2.5\n"), 4).find("line 1: expected three") != std::string::npos);
   const std::string missing = (mien::test::temp_dir("mesh-missing") / "none.txt").string();
-  CHECK(error_of(missing, 4).find(missing) == 0);
+  CHECK(triangles_error(missing, 4).find(missing) == 0);
 }

@@ -49,7 +49,7 @@ std::vector<double> surprised_shape() {
   return d;
 }
 
-TrainingSample sample(EmotionVector e, std::vector<double> d, std::string src) {
+TrainingSample make_sample(EmotionVector e, std::vector<double> d, std::string src) {
   TrainingSample s;
   s.emotion = e;
   s.displacement = std::move(d);
@@ -57,24 +57,24 @@ TrainingSample sample(EmotionVector e, std::vector<double> d, std::string src) {
   return s;
 }
 
-std::vector<TrainingSample> degree_samples() {
+std::vector<TrainingSample> happy_degree_samples() {
   std::vector<TrainingSample> s;
-  for (double t : {1.0, 0.9, 0.8, 0.7, 0.6}) s.push_back(sample(emo(t), happy_shape(t), "happy " + std::to_string(t)));
-  s.push_back(sample(emo(0, 1), sad_shape(), "sad"));
-  s.push_back(sample(emo(0, 0, 0, 0, 1), surprised_shape(), "surprised"));
+  for (double t : {1.0, 0.9, 0.8, 0.7, 0.6}) s.push_back(make_sample(emo(t), happy_shape(t), "happy " + std::to_string(t)));
+  s.push_back(make_sample(emo(0, 1), sad_shape(), "sad"));
+  s.push_back(make_sample(emo(0, 0, 0, 0, 1), surprised_shape(), "surprised"));
   return s;
 }
 
 // A mixed sample whose displacement is NOT the sum of its parts (the corners cancel
 // less than additively), so the correction has work to do.
 std::vector<TrainingSample> with_mixture() {
-  auto s = degree_samples();
+  auto s = happy_degree_samples();
   auto d = happy_shape(1.0);
   const auto sad = sad_shape();
   for (std::size_t c = 0; c < kOut; ++c) d[c] += sad[c];
   d[kMouthCornerLy] += 0.03;
   d[kMouthCornerRy] += 0.03;
-  s.push_back(sample(emo(1, 1), d, "happy+sad"));
+  s.push_back(make_sample(emo(1, 1), d, "happy+sad"));
   return s;
 }
 
@@ -119,7 +119,7 @@ TEST_CASE("additive: all sliders zero gives zero exactly") {
 
 TEST_CASE("additive: other sliders zero give exactly the single-emotion curve, mixtures or not") {
   auto with = AdditiveModel::train(with_mixture(), std::nullopt, "test");
-  auto without = AdditiveModel::train(degree_samples(), std::nullopt, "test");
+  auto without = AdditiveModel::train(happy_degree_samples(), std::nullopt, "test");
   const auto& m = static_cast<const AdditiveModel&>(*with.model);
   for (double t : {0.05, 0.3, 0.65, 0.73, 1.0, 1.3}) {
     const auto a = eval(*with.model, emo(t));
@@ -136,7 +136,7 @@ TEST_CASE("additive: other sliders zero give exactly the single-emotion curve, m
 }
 
 TEST_CASE("additive: each slider is monotone (data monotone) and C1 through the knots") {
-  auto r = AdditiveModel::train(degree_samples(), std::nullopt, "test");
+  auto r = AdditiveModel::train(happy_degree_samples(), std::nullopt, "test");
   double prev = -1.0;
   for (int i = 0; i <= 1500; ++i) {
     const double t = 0.001 * i;
@@ -159,7 +159,7 @@ TEST_CASE("additive: each slider is monotone (data monotone) and C1 through the 
 
 TEST_CASE("additive: a mixture shows both parts (happy+surprised: corners up AND brows up)") {
   // Without mixed samples a mixture is exactly the sum of its parts.
-  auto r = AdditiveModel::train(degree_samples(), std::nullopt, "test");
+  auto r = AdditiveModel::train(happy_degree_samples(), std::nullopt, "test");
   const auto mix = eval(*r.model, emo(1, 0, 0, 0, 1));
   const auto h = eval(*r.model, emo(1));
   const auto s = eval(*r.model, emo(0, 0, 0, 0, 1));
@@ -180,7 +180,7 @@ TEST_CASE("additive: a mixture shows both parts (happy+surprised: corners up AND
 }
 
 TEST_CASE("additive: path happy -> sad moves the corners down and the inner brows up monotonically") {
-  auto r = AdditiveModel::train(degree_samples(), std::nullopt, "test");
+  auto r = AdditiveModel::train(happy_degree_samples(), std::nullopt, "test");
   double corner = 1e9, brow = -1e9;
   for (int i = 0; i <= 100; ++i) {
     const double t = 0.01 * i;
@@ -205,14 +205,14 @@ TEST_CASE("additive: JSON round trip gives bitwise the same outputs") {
 }
 
 TEST_CASE("additive: bad training data are DataErrors naming the samples") {
-  auto s = degree_samples();
-  s.push_back(sample(emo(0.9), happy_shape(0.9), "again 0.9"));
+  auto s = happy_degree_samples();
+  s.push_back(make_sample(emo(0.9), happy_shape(0.9), "again 0.9"));
   CHECK_THROWS_WITH_AS(AdditiveModel::train(s, std::nullopt, ""), doctest::Contains("again 0.9"), mien::DataError);
-  auto neg = degree_samples();
-  neg.push_back(sample(emo(-0.5), happy_shape(0.5), "negative"));
+  auto neg = happy_degree_samples();
+  neg.push_back(make_sample(emo(-0.5), happy_shape(0.5), "negative"));
   CHECK_THROWS_AS(AdditiveModel::train(neg, std::nullopt, ""), mien::DataError);
-  auto moving_neutral = degree_samples();
-  moving_neutral.push_back(sample(emo(0), happy_shape(0.5), "neutral that moves"));
+  auto moving_neutral = happy_degree_samples();
+  moving_neutral.push_back(make_sample(emo(0), happy_shape(0.5), "neutral that moves"));
   CHECK_THROWS_AS(AdditiveModel::train(moving_neutral, std::nullopt, ""), mien::DataError);
   CHECK_THROWS_AS(AdditiveModel::train({}, std::nullopt, ""), mien::DataError);
   CHECK_THROWS_AS(AdditiveModel::train(with_mixture(), -1.0, ""), mien::DataError);

@@ -17,6 +17,7 @@
 #include "mien/paths.h"
 #include "mien/training_set.h"
 #include "test_common.h"
+#include "core/emotion_vectors.h"
 
 namespace {
 
@@ -35,11 +36,7 @@ std::vector<std::vector<double>> prototypes(unsigned seed) {
   return p;
 }
 
-EmotionVector single(std::size_t e, double degree) {
-  EmotionVector v{};
-  v[e] = degree;
-  return v;
-}
+using mien::test::single;
 
 /// The paper's RBN1 set: 6 emotions x degrees 1.0 ... 0.6; displacement = curve(d) * P_e
 /// with a non-linear degree curve, as expressions are ("not a linear process").
@@ -112,7 +109,7 @@ std::vector<EmotionVector> random_mixtures(int count, unsigned seed) {
   return out;
 }
 
-std::string write_text(const std::filesystem::path& p, const std::string& text) {
+std::string write_model_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p) << text;
   return p.string();
 }
@@ -365,11 +362,11 @@ TEST_CASE("model: bad model files are FileErrors naming the file and the problem
   auto variant = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
     nlohmann::json j = good;
     edit(j);
-    return write_text(dir / name, j.dump());
+    return write_model_text(dir / name, j.dump());
   };
 
   CHECK_THROWS_WITH_AS(mien::load_model(dir / "missing.json"), doctest::Contains("missing.json"), FileError);
-  const std::string truncated = write_text(dir / "truncated.json", good.dump().substr(0, 200));
+  const std::string truncated = write_model_text(dir / "truncated.json", good.dump().substr(0, 200));
   CHECK_THROWS_WITH_AS(mien::load_model(truncated), doctest::Contains("truncated.json: not valid JSON"), FileError);
   CHECK_THROWS_WITH_AS(mien::load_model(variant("v2.json", [](auto& j) { j["version"] = 2; })),
                        doctest::Contains("version 2 is not supported"), FileError);
@@ -396,7 +393,7 @@ TEST_CASE("model: bad model files are FileErrors naming the file and the problem
   // A literal NaN is not JSON at all.
   std::string nan_text = good.dump();
   nan_text.replace(nan_text.find("\"sigma\":") + 8, 3, "NaN");
-  CHECK_THROWS_WITH_AS(mien::load_model(write_text(dir / "nan_literal.json", nan_text)),
+  CHECK_THROWS_WITH_AS(mien::load_model(write_model_text(dir / "nan_literal.json", nan_text)),
                        doctest::Contains("not valid JSON"), FileError);
 }
 

@@ -31,7 +31,7 @@ using namespace mien;
 
 namespace {
 
-int fcp(const char* name) { return Schema::fcp30().index_of(name); }
+using mien::test::fcp;
 
 bool inside(const std::vector<Vec2>& polygon, Vec2 p) {
   bool in = false;
@@ -57,7 +57,7 @@ std::array<double, 3> rgb(const Image& image, int x, int y) {
   return {double(image.at(x, y, 0)), double(image.at(x, y, 1)), double(image.at(x, y, 2))};
 }
 
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+double colour_distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
@@ -78,7 +78,7 @@ LipColour lip_colour(const Image& photo, const Shape& p) {
   for (const auto& q : pixels)
     for (int k = 0; k < 3; ++k) c.mean[k] += q[k] / static_cast<double>(pixels.size());
   std::vector<double> d;
-  for (const auto& q : pixels) d.push_back(distance(q, c.mean));
+  for (const auto& q : pixels) d.push_back(colour_distance(q, c.mean));
   std::sort(d.begin(), d.end());
   c.d50 = d[d.size() / 2];
   return c;
@@ -91,7 +91,7 @@ double share_in_lip_colour(const Image& rendered, const FaceRig& rig, const Synt
   std::size_t n = 0, lip = 0;
   pixels_inside(inner_lip_opening(rig, face.points).polygon(), rendered.width, rendered.height, [&](int x, int y) {
     ++n;
-    lip += distance(rgb(rendered, x, y), lips.mean) <= lips.d50;
+    lip += colour_distance(rgb(rendered, x, y), lips.mean) <= lips.d50;
   });
   if (count) *count = n;
   return n ? static_cast<double>(lip) / static_cast<double>(n) : 0.0;

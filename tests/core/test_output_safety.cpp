@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using mien::test::write_text;
 
 mode_t mode_of(const fs::path& p) {
   struct stat st {};

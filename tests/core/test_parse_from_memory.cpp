@@ -22,7 +22,7 @@ namespace {
 
 const fs::path kFuzzCorpus = fs::path(MIEN_TEST_SOURCE_DIR) / "tests/fuzz/corpus";
 
-std::string error_of(const std::function<void()>& f) {
+std::string error_message_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const mien::Error& e) {
@@ -76,22 +76,22 @@ TEST_CASE("parse_* from memory gives what the file readers give") {
 }
 
 TEST_CASE("parse_* from memory: errors name the given file and the field") {
-  CHECK(error_of([] { (void)mien::parse_annotation("{\"format\": \"mien-annotation\", \"version\": 4294967297}", "a/b.json"); })
+  CHECK(error_message_of([] { (void)mien::parse_annotation("{\"format\": \"mien-annotation\", \"version\": 4294967297}", "a/b.json"); })
             .rfind("a/b.json: ", 0) == 0);
-  const std::string pts = error_of([] { (void)mien::parse_point_file("version: 1\nn_points: 2\n{\n1 2\n}\n", "x.pts"); });
+  const std::string pts = error_message_of([] { (void)mien::parse_point_file("version: 1\nn_points: 2\n{\n1 2\n}\n", "x.pts"); });
   CHECK(pts.rfind("x.pts: ", 0) == 0);
-  CHECK(error_of([] { (void)mien::parse_point_file("1 2", "x.txt"); }).find("unknown point file extension '.txt'") !=
+  CHECK(error_message_of([] { (void)mien::parse_point_file("1 2", "x.txt"); }).find("unknown point file extension '.txt'") !=
         std::string::npos);
-  const std::string model = error_of([] { (void)mien::parse_model("[[[[", "m.json"); });
+  const std::string model = error_message_of([] { (void)mien::parse_model("[[[[", "m.json"); });
   CHECK(model.rfind("m.json: ", 0) == 0);
   // The nesting limit is checked on the text, as for a file.
-  const std::string deep = error_of([] { (void)mien::parse_model(std::string(100000, '['), "deep.json"); });
+  const std::string deep = error_message_of([] { (void)mien::parse_model(std::string(100000, '['), "deep.json"); });
   CHECK(deep.find("deep.json") == 0);
   CHECK(deep.find("nest") != std::string::npos);
-  CHECK(error_of([] { (void)mien::parse_triangles("0 1 9\n", "t.txt", 4); }) ==
+  CHECK(error_message_of([] { (void)mien::parse_triangles("0 1 9\n", "t.txt", 4); }) ==
         "t.txt: line 1: vertex index 9 is out of range (the mesh has 4 vertices)");
-  CHECK(error_of([] { (void)mien::decode_image("not an image", "p.png"); }) == "p.png: not a PNG or JPEG file");
-  CHECK(error_of([] { (void)mien::Schema::parse("{}", "s.json"); }).rfind("s.json", 0) == 0);
-  CHECK(error_of([] { (void)mien::parse_training_set("{\"format\": \"mien-model\"}", "set.json"); }).rfind("set.json: ", 0) ==
+  CHECK(error_message_of([] { (void)mien::decode_image("not an image", "p.png"); }) == "p.png: not a PNG or JPEG file");
+  CHECK(error_message_of([] { (void)mien::Schema::parse("{}", "s.json"); }).rfind("s.json", 0) == 0);
+  CHECK(error_message_of([] { (void)mien::parse_training_set("{\"format\": \"mien-model\"}", "set.json"); }).rfind("set.json: ", 0) ==
         0);
 }

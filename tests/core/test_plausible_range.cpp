@@ -18,6 +18,7 @@
 #include "mien/model.h"
 #include "mien/synthesis.h"
 #include "test_common.h"
+#include "core/emotion_vectors.h"
 
 using namespace mien;
 
@@ -93,11 +94,7 @@ std::vector<EmotionVector> paper_mixtures() {
   return mixtures;
 }
 
-EmotionVector single(std::size_t e, double t) {
-  EmotionVector v{};
-  v[e] = t;
-  return v;
-}
+using mien::test::single;
 
 struct Tally {
   int folded = 0;          // results with a folded triangle

@@ -33,7 +33,7 @@ void append(png_structp png, png_bytep data, std::size_t n) {
 
 /// libpng's encoder with its default error handling (abort on error: fine in a test
 /// that only encodes pictures it made).
-std::string encode(const PngSpec& spec) {
+std::string encode_png(const PngSpec& spec) {
   std::string out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
@@ -71,7 +71,7 @@ TEST_CASE("png: 16-bit RGB keeps each sample's high byte") {
       }
     spec.rows.push_back(row);
   }
-  const Image image = mien::decode_image(encode(spec), "deep.png");
+  const Image image = mien::decode_image(encode_png(spec), "deep.png");
   REQUIRE(image.channels == 3);
   CHECK(image.width == 3);
   for (int y = 0; y < 2; ++y)
@@ -87,7 +87,7 @@ TEST_CASE("png: a palette with transparency becomes RGBA, 1-bit grey becomes 0 a
   spec.palette = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {10, 20, 30}};
   spec.palette_alpha = {255, 128, 0};  // the fourth entry is opaque
   spec.rows = {{0, 1, 2, 3}};
-  const std::string bytes = encode(spec);
+  const std::string bytes = encode_png(spec);
   CHECK(mien::read_image_info(bytes, "pal.png").channels == 4);
   const Image rgba = mien::decode_image(bytes, "pal.png");
   REQUIRE(rgba.channels == 4);
@@ -102,7 +102,7 @@ TEST_CASE("png: a palette with transparency becomes RGBA, 1-bit grey becomes 0 a
   bits.color_type = PNG_COLOR_TYPE_GRAY;
   bits.bit_depth = 1;
   bits.rows = {{0b10110000, 0b01000000}};  // 1 0 1 1 0 0 0 0, 0 1
-  const Image grey = mien::decode_image(encode(bits), "bits.png");
+  const Image grey = mien::decode_image(encode_png(bits), "bits.png");
   REQUIRE(grey.channels == 1);
   CHECK(grey.pixels == std::vector<std::uint8_t>{255, 0, 255, 255, 0, 0, 0, 0, 0, 255});
 }
@@ -121,7 +121,7 @@ TEST_CASE("png: an interlaced file decodes to the plain file's pixels, progress 
   }
   PngSpec interlaced = plain;
   interlaced.interlaced = true;
-  const std::string plain_bytes = encode(plain), interlaced_bytes = encode(interlaced);
+  const std::string plain_bytes = encode_png(plain), interlaced_bytes = encode_png(interlaced);
   REQUIRE(plain_bytes != interlaced_bytes);
   const Image expected = mien::decode_image(plain_bytes, "plain.png");
   CHECK(expected.at(5, 3, 2) == static_cast<std::uint8_t>((5 * 7 + 3 * 13 + 100) & 0xff));
@@ -148,13 +148,13 @@ TEST_CASE("png: pixel data that inflate to too little is a FileError naming the 
   spec.height = 64;
   spec.color_type = PNG_COLOR_TYPE_GRAY;
   spec.rows.assign(64, std::vector<png_byte>(64, 7));
-  const std::string whole = encode(spec);
+  const std::string whole = encode_png(spec);
   // A second, valid PNG of one row is spliced in as the pixel data: every chunk and CRC
   // is whole, the IDAT stream is a valid zlib stream, and it ends 63 rows too soon.
   PngSpec one_row = spec;
   one_row.height = 1;
   one_row.rows.resize(1);
-  const std::string short_file = encode(one_row);
+  const std::string short_file = encode_png(one_row);
   const auto idat_of = [](const std::string& png) {
     const std::size_t at = png.find("IDAT") - 4;
     const std::size_t end = png.find("IEND") - 4;

@@ -6,6 +6,7 @@
 #include "mien/error.h"
 #include "mien/rbf.h"
 #include "core/random_matrix.h"
+#include "core/rbn1_layout.h"
 #include "test_common.h"
 
 namespace {
@@ -16,15 +17,7 @@ using mien::DataError;
 using mien::RbfNetwork;
 using mien::TrainReport;
 
-/// The paper's RBN1 inputs: 6 emotions x degrees 1.0 ... 0.6, plus mien's neutral
-/// sample at the zero vector (31 x 6).
-Eigen::MatrixXd rbn1_inputs() {
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(31, 6);
-  int row = 0;
-  for (int e = 0; e < 6; ++e)
-    for (int d = 0; d < 5; ++d) x(row++, e) = 1.0 - 0.1 * d;
-  return x;  // last row stays zero: the neutral face
-}
+using mien::test::rbn1_inputs;
 
 }  // namespace
 

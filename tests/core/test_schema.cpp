@@ -11,9 +11,7 @@ using mien::Schema;
 
 namespace {
 
-void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+using mien::test::write_text;
 
 std::string bundled_schema_text() { return mien::read_file(mien::test::assets() / "fcp30.json"); }
 

@@ -6,6 +6,7 @@
 #include "mien/rbf.h"
 #include "mien/sigma_selection.h"
 #include "core/random_matrix.h"
+#include "core/rbn1_layout.h"
 #include "test_common.h"
 
 namespace {
@@ -29,13 +30,7 @@ Eigen::MatrixXd brute_force_loo(const Eigen::MatrixXd& x, const Eigen::MatrixXd&
   return r;
 }
 
-Eigen::MatrixXd rbn1_inputs() {
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(31, 6);
-  int row = 0;
-  for (int e = 0; e < 6; ++e)
-    for (int d = 0; d < 5; ++d) x(row++, e) = 1.0 - 0.1 * d;
-  return x;
-}
+using mien::test::rbn1_inputs;
 
 }  // namespace
 

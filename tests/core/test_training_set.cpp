@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using mien::test::write_text;
 
 Shape face(unsigned seed, double smile = 0.0) {
   std::mt19937 rng(seed);

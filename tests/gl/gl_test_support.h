@@ -81,6 +81,11 @@ inline std::vector<Vec2> random_expression(const Mesh& mesh, int width, int heig
 
 /// GPU against CPU, split into the warped area (pixels whose centre a triangle with a
 /// moved vertex covers, by the CPU's own rasterizer) and the rest.
+/// The GL-CPU parity bar every comparison of a warp holds: at least 99.9% of the
+/// pixels within one grey level, none more than 2 levels apart.
+inline constexpr double kMinPercentWithinOne = 99.9;
+inline constexpr int kMaxDifference = 2;
+
 struct Parity {
   std::size_t inside = 0;          ///< pixels in the warped area
   std::size_t exact = 0;           ///< of those, equal in every channel

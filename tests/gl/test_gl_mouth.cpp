@@ -28,8 +28,8 @@
 namespace mien::gl {
 namespace {
 
-constexpr double kMinPercentWithinOne = 99.9;
-constexpr int kMaxDifference = 2;
+using test::kMaxDifference;
+using test::kMinPercentWithinOne;
 
 /// A layer with every alpha from 0 to 255 and noisy colours, deterministic in `seed`.
 ImageLayer noisy_layer(int width, int height, int x, int y, unsigned seed) {

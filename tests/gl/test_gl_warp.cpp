@@ -25,8 +25,8 @@ namespace {
 
 using test::Parity;
 
-constexpr double kMinPercentWithinOne = 99.9;
-constexpr int kMaxDifference = 2;
+using test::kMaxDifference;
+using test::kMinPercentWithinOne;
 
 /// Sums of several cases, for the closing figures.
 struct ParityTotals {

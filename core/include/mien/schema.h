@@ -12,6 +12,10 @@
 
 namespace mien {
 
+/// The point counts of the two layouts a schema maps to FCP30.
+inline constexpr int kIbug68Count = 68;
+inline constexpr int kFrl189Count = 189;
+
 struct SchemaPoint {
   std::string name;    ///< e.g. "eye.L.inner"
   std::string where;   ///< human description, shown by the editor
