@@ -41,11 +41,27 @@ void undo_item(App& app, const std::string& name, bool possible, const std::stri
   if (ImGui::MenuItem(label.c_str(), c->shortcut_text().c_str(), false, possible)) app.commands.run(name);
 }
 
+/// BeginMenu that reports itself: the title's rectangle as "menu.<id>" while it is
+/// closed and, while it is open, "menu.open" = id and the menu's window as "menu.<id>.window" (the GUI tests
+/// click titles and check an open menu fits the window); Escape closes it.
+bool begin_menu(App& app, const char* label, const char* id) {
+  const bool open = ImGui::BeginMenu(label);
+  // Once open, the last item is the menu's window's, not the title: the title is
+  // reported while the menu is closed.
+  if (!open) app.layout.item(std::string("menu.") + id);
+  if (open) {
+    close_menu_on_escape(app);
+    app.layout.text("menu.open", id);
+    app.layout.rect(std::string("menu.") + id + ".window", ImGui::GetWindowPos(), ImGui::GetWindowSize());
+  }
+  return open;
+}
+
 void draw_menu_bar(App& app) {
   if (!ImGui::BeginMenuBar()) return;
   AppState& state = app.state;
   auto item = [&app](const char* name) { menu_item(app, name); };
-  if (ImGui::BeginMenu("File")) {
+  if (begin_menu(app, "File", "file")) {
     item("file.open");
     if (ImGui::BeginMenu("Open recent", !state.recent.entries().empty())) {
       for (const std::string& r : state.recent.entries())
@@ -79,7 +95,7 @@ void draw_menu_bar(App& app) {
     item("file.quit");
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  if (begin_menu(app, "Edit", "edit")) {
     undo_item(app, "edit.undo", state.undo.can_undo(), state.undo.can_undo() ? state.undo.undo_label() : "");
     undo_item(app, "edit.redo", state.undo.can_redo(), state.undo.can_redo() ? state.undo.redo_label() : "");
     ImGui::Separator();
@@ -91,7 +107,7 @@ void draw_menu_bar(App& app) {
     ImGui::EndMenu();
   }
   draw_queue_menu(app);
-  if (ImGui::BeginMenu("View")) {
+  if (begin_menu(app, "View", "view")) {
     item("view.annotate");
     item("view.train");
     item("view.mix");
@@ -107,7 +123,7 @@ void draw_menu_bar(App& app) {
     toggle_item(app, "view.auto-zoom", state.point_display.auto_zoom);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Model")) {
+  if (begin_menu(app, "Model", "model")) {
     item("model.use-bundled");
     item("model.use-bundled-rbn1");
     item("model.use-bundled-rbn2");
@@ -117,7 +133,7 @@ void draw_menu_bar(App& app) {
     item("train.run");
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Presets")) {
+  if (begin_menu(app, "Presets", "presets")) {
     item("mix.reset");
     for (const Preset& p : figure2_presets()) {
       if (p.id == "happy-1.0" || p.id == "happy+sad") ImGui::Separator();
@@ -125,15 +141,21 @@ void draw_menu_bar(App& app) {
     }
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Help")) {
+  if (begin_menu(app, "Help", "help")) {
     // About: the bundled faces' credit (CC BY 4.0 asks for it wherever they are shown).
     ImGui::TextUnformatted("About mien: facial expression synthesis by RBF networks and image warping.");
     ImGui::TextUnformatted("Bundled faces: Face Research Lab London Set, L. DeBruine & B. Jones (2017), CC BY 4.0,");
     ImGui::TextUnformatted("  doi:10.6084/m9.figshare.5047666.v5 (assets/faces/ATTRIBUTION.md); astronaut: NASA, public domain.");
     ImGui::Separator();
     ImGui::TextUnformatted("Commands (for --exec and key bindings):");
+    // The list scrolls inside at most half the window, so the menu never covers the
+    // whole of a small window (at 640 x 400 it did, menu bar included).
+    const float rows = static_cast<float>(app.commands.all().size());
+    const float height = std::min(rows * ImGui::GetTextLineHeightWithSpacing(), 0.5f * ImGui::GetIO().DisplaySize.y);
+    ImGui::BeginChild("##help-commands", ImVec2(ImGui::CalcTextSize("x").x * 96.0f, height));
     for (const auto& [name, c] : app.commands.all())
       ImGui::Text("%-28s %-22s %s", name.c_str(), c.shortcut_text().c_str(), c.label.c_str());
+    ImGui::EndChild();
     ImGui::EndMenu();
   }
   ImGui::EndMenuBar();
@@ -258,6 +280,14 @@ void report_layout(App& app) {
 }
 
 }  // namespace
+
+void close_menu_on_escape(const App& app) {
+  // The window's own key events, not ImGui::IsKeyPressed: ImGui 1.86 samples keys once a
+  // frame and misses a press and release that both fall between two frames.
+  const auto& keys = app.key_events();
+  if (std::any_of(keys.begin(), keys.end(), [](const App::KeyEvent& k) { return k.key == GLFW_KEY_ESCAPE; }))
+    ImGui::CloseCurrentPopup();
+}
 
 void draw_frame(App& app, double now) {
   app.begin_frame(now);

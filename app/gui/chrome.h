@@ -12,4 +12,9 @@ class App;
 /// `now` is the frame's clock (seconds).
 void draw_frame(App& app, double now);
 
+/// Called first inside a menu: Escape closes it (ImGui 1.86 closes a menu only on a
+/// click outside, and without keyboard navigation a menu that covers a small window
+/// left no way out).
+void close_menu_on_escape(const App& app);
+
 }  // namespace mien::gui

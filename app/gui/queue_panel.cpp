@@ -15,6 +15,7 @@
 #include <imgui.h>
 
 #include "gui/app.h"
+#include "gui/chrome.h"
 
 namespace mien::gui {
 namespace {
@@ -152,6 +153,7 @@ void draw_queue_side(App& app) {
 
 void draw_queue_menu(App& app) {
   if (!ImGui::BeginMenu("Queue")) return;
+  close_menu_on_escape(app);
   for (const char* name : {"queue.open-folder", "queue.open-training-set", "", "queue.next", "queue.previous",
                            "queue.next-unfinished", "queue.review", "", "queue.auto-place-all", "queue.export-pts",
                            "queue.export-tem", "queue.export-csv", "queue.export-set", "", "job.cancel"}) {

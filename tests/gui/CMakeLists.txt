@@ -35,6 +35,8 @@ if(Python3_Interpreter_FOUND)
   mien_gui_test(train_smiles gui_train_smiles.py 240)
   mien_gui_test(mix_neutral gui_mix_neutral.py 240)
   mien_gui_test(view_edges gui_view_edges.py 300)
+  # A new-user walk-through: Escape closes a menu, and Help fits a 640x400 window.
+  mien_gui_test(menu_escape gui_menu_escape.py 120)
   # Issue 12: the Train panel's bar moves on 3,000 samples, Cancel keeps the old model
   # and applies nothing; a second training completes and equals the CLI's.
   mien_gui_test(train_cancel gui_train_cancel.py 400)
