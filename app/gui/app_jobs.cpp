@@ -154,6 +154,9 @@ void App::auto_place_in_background() {
     for (Vec2& q : p.fcp30) q *= static_cast<double>(factor);
     return [this, p, photo] {
       if (state.face.image_path != photo) return;  // another face was opened meanwhile
+      // Points placed by hand are replaced without a question (the step is one undo),
+      // but the message says so: a walk-through lost a corrected face to Ctrl+D unawares.
+      const std::size_t replaced = state.edit.points.size();
       record("auto-place points");
       state.edit.points = p.fcp30;
       state.annotate.selected = -1;
@@ -163,8 +166,10 @@ void App::auto_place_in_background() {
         state.queue.mark_auto_placed(static_cast<std::size_t>(cur), p.fcp30.size());
       char score[32];
       std::snprintf(score, sizeof score, "%.2f", p.score);
-      state.messages.info("auto-placed 30 points (dlib, confidence " + std::string(score) +
-                          "): check them, drag any that are off");
+      state.messages.info("auto-placed 30 points (dlib, confidence " + std::string(score) + ")" +
+                          (replaced > 0 ? ", replacing the " + std::to_string(replaced) + " placed before (Ctrl+Z brings them back)"
+                                        : std::string()) +
+                          ": check them, drag any that are off");
     };
   });
   if (!started) state.messages.error("auto-place: wait for \"" + job.status().name + "\" to finish (or cancel it)");

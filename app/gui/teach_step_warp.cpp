@@ -149,8 +149,8 @@ void TeachView::draw_warp(const TeachInputs& in, ImVec2 min, ImVec2 size) {
   const long src_px = pixel_count(s0, s1, s2), dst_px = pixel_count(d0, d1, d2);
   const auto vertex_name = [&](int k) {
     if (k < static_cast<int>(r.mesh.landmark_count)) return std::to_string(k);
-    const std::size_t d = static_cast<std::size_t>(k) - r.mesh.landmark_count;  // derived points come next
-    return d < r.mesh.derived_count && d < r.derived.size() ? r.derived[d].name : std::string("anchor");
+    const std::size_t derived = static_cast<std::size_t>(k) - r.mesh.landmark_count;  // derived points come next
+    return derived < r.mesh.derived_count && derived < r.derived.size() ? r.derived[derived].name : std::string("anchor");
   };
   float y = min.y + img_size.y + 8;
   const ImU32 text = IM_COL32(230, 230, 235, 255);

@@ -84,7 +84,8 @@ void TrainPanel::train(App& app, const std::string& kind_arg) {
         app.new_model(std::move(*result));
         sigma = static_cast<float>(app.state.model.report->sigma);
         kind = options.kind;
-        app.state.messages.info("trained " + options.kind + " on " + std::to_string(app.state.model.samples) + " samples");
+        app.state.messages.info("trained " + options.kind + " on " + std::to_string(app.state.model.samples) +
+                                (app.state.model.samples == 1 ? " sample" : " samples"));
       };
     });
     if (!started) throw Error("wait for \"" + app.job.status().name + "\" to finish (or cancel it)");
@@ -165,8 +166,17 @@ void TrainPanel::draw_side(App& app) {
     else wrapped_colored(kBad, "refused: " + line.substr(0, line.find(" averaged")) + " (one input, several outputs)");
   }
   app.layout.text("train.averaged", average_duplicates ? averaged : std::string());
-  ImGui::Text("%zu usable samples", samples.size());
+  // What the model will be trained on: the averaged groups count once (a walk-through
+  // read "5 usable samples" here and "trained on 1 samples" after training).
+  std::size_t merged = 0;
+  for (const DuplicateGroup& g : summary.duplicates) merged += g.members.size() - 1;
+  const std::size_t trained_on = average_duplicates ? samples.size() - merged : samples.size();
+  if (trained_on != samples.size())
+    ImGui::TextWrapped("%zu usable samples, %zu after averaging", samples.size(), trained_on);
+  else
+    ImGui::Text("%zu usable samples", samples.size());
   app.layout.value("train.usable", static_cast<double>(samples.size()));
+  app.layout.value("train.trained_on", static_cast<double>(trained_on));
   if (!sample_problem.empty()) wrapped_colored(kBad, sample_problem);
   if (ImGui::Button("Train", ImVec2(120, 0))) train(app, "");
   app.layout.item("train.run");

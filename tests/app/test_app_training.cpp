@@ -205,6 +205,7 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   app.dispatch_keys(false, false);
   REQUIRE(app.job.wait());  // auto-place is a background job
   REQUIRE(app.state.edit.points.size() == 30);
+  CHECK(app.state.messages.status.find("replacing") == std::string::npos);  // nothing was placed before
   const Shape first = app.state.edit.points;
   const Shape bundled = read_annotation(asset_path(kDefaultFacePoints)).points;
   for (std::size_t i = 0; i < 30; ++i) CHECK(glm::length(first[i] - bundled[i]) < 3.0);  // dlib's, eye-checked
@@ -214,6 +215,8 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   REQUIRE(app.job.wait());
   CHECK(app.state.edit.points == first);
   CHECK(app.state.undo.undo_label() == "auto-place points");
+  // Over placed points the message says they were replaced and how to get them back.
+  CHECK(app.state.messages.status.find("replacing the 30 placed before (Ctrl+Z brings them back)") != std::string::npos);
 }
 
 TEST_CASE("App: the status statistics count the points as they are placed") {

@@ -151,7 +151,7 @@ TEST_CASE("derived points: the rule of motion") {
   Shape mixed = neutral, twice = neutral;
   for (std::size_t i = 0; i < neutral.size(); ++i) {
     const Vec2 m{std::sin(1.3 * static_cast<double>(i)) * 7.0, std::cos(0.7 * static_cast<double>(i)) * 9.0};
-    if (i == fcp("eye.L.inner") || i == fcp("eye.R.inner")) continue;
+    if (static_cast<int>(i) == fcp("eye.L.inner") || static_cast<int>(i) == fcp("eye.R.inner")) continue;
     mixed[i] += m;
     twice[i] += 2.0 * m;
   }

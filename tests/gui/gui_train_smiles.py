@@ -48,7 +48,11 @@ def inner(mien, assets):
                  % (layout["texts"]["train.kind"], layout["values"]["train.auto_sigma"]))
         if SENTENCE not in layout["texts"]["train.averaged"]:
             fail("the Train panel does not say the duplicates are averaged: %r" % layout["texts"]["train.averaged"])
-        print("Train panel before training: additive, automatic sigma; '%s'" % layout["texts"]["train.averaged"])
+        if layout["values"]["train.trained_on"] != 1:
+            fail("the Train panel says the model trains on %s samples; the three smiles average into 1"
+                 % layout["values"]["train.trained_on"])
+        print("Train panel before training: additive, automatic sigma; '%s'; 3 usable samples, 1 after averaging"
+              % layout["texts"]["train.averaged"])
         app.click_item("train.run", layout)
         layout = app.wait("the trained model", lambda l: l["texts"]["model"].startswith("trained additive"))
         if SENTENCE not in layout["texts"]["train.notes"]:
