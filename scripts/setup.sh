@@ -36,7 +36,7 @@ fi
 build=${MIEN_BUILD_DIR:-build}
 # A unity build (CMake compiles each target's files in batches of 8 as one translation
 # unit): the headers every file includes are parsed once a batch, and a cold build takes
-# about half the compiler time (measured: README.md, "Building"). For editing the code
+# about half the compiler time (measured: README.md, "Quick start"). For editing the code
 # configure a build directory of your own without it: one changed file then rebuilds alone.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON
 cmake --build "$build"
