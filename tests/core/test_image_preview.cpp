@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/decode_progress.h"
 #include "mien/error.h"
 #include "mien/image.h"
 #include "mien/image_preview.h"
@@ -145,16 +146,9 @@ TEST_CASE("image preview: decode_image with progress gives the same pixels, a ri
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   const std::string jpeg = mien::read_file(*data / "london" / "images" / "002_smile.jpg");
-  std::vector<double> seen;
-  const Image with = mien::decode_image(jpeg, "002_smile.jpg", 0, [&](double f) {
-    seen.push_back(f);
-    return true;
-  });
+  const auto [with, seen] = mien::test::decode_recording_progress(jpeg, "002_smile.jpg");
   CHECK(with == mien::decode_image(jpeg, "002_smile.jpg"));
-  REQUIRE(seen.size() >= 32);  // every 1/64 of the file read, give or take stb's 128-byte reads
-  CHECK(std::is_sorted(seen.begin(), seen.end()));
-  CHECK(seen.front() < 0.1);
-  CHECK(seen.back() == 1.0);
+  mien::test::check_rising_progress(seen, 32, 0.1);  // libjpeg reports its passes and rows
 
   int calls = 0;
   CHECK_THROWS_WITH_AS(mien::decode_image(jpeg, "002_smile.jpg", 0, [&](double) { return ++calls < 5; }),

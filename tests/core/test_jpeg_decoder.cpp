@@ -9,6 +9,7 @@
 
 #include <jpeglib.h>  // the test's own encoder, to make progressive and CMYK files
 
+#include "core/decode_progress.h"
 #include "mien/error.h"
 #include "mien/image.h"
 #include "mien/image_preview.h"
@@ -83,16 +84,9 @@ TEST_CASE("jpeg: a progressive file decodes to the baseline file's pixels, with 
     worst = std::max(worst, std::abs(int(picture.pixels[i]) - int(from_baseline.pixels[i])));
   CHECK(worst <= 12);
 
-  std::vector<double> seen;
-  const Image with = mien::decode_image(progressive, "p.jpg", 0, [&](double f) {
-    seen.push_back(f);
-    return true;
-  });
+  const auto [with, seen] = mien::test::decode_recording_progress(progressive, "p.jpg");
   CHECK(with == from_baseline);
-  REQUIRE(seen.size() >= 8);
-  CHECK(std::is_sorted(seen.begin(), seen.end()));
-  CHECK(seen.front() < 0.2);
-  CHECK(seen.back() == 1.0);
+  mien::test::check_rising_progress(seen, 8, 0.2);
   // Reading the scans is the first half of the work: some reports come before any row.
   CHECK(std::count_if(seen.begin(), seen.end(), [](double f) { return f < 0.5; }) >= 3);
 

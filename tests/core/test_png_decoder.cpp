@@ -8,6 +8,7 @@
 
 #include <png.h>  // the test's own encoder
 
+#include "core/decode_progress.h"
 #include "mien/error.h"
 #include "mien/image.h"
 #include "mien/image_preview.h"
@@ -125,16 +126,9 @@ TEST_CASE("png: an interlaced file decodes to the plain file's pixels, progress 
   REQUIRE(plain_bytes != interlaced_bytes);
   const Image expected = mien::decode_image(plain_bytes, "plain.png");
   CHECK(expected.at(5, 3, 2) == static_cast<std::uint8_t>((5 * 7 + 3 * 13 + 100) & 0xff));
-  std::vector<double> seen;
-  const Image got = mien::decode_image(interlaced_bytes, "adam7.png", 0, [&](double f) {
-    seen.push_back(f);
-    return true;
-  });
+  const auto [got, seen] = mien::test::decode_recording_progress(interlaced_bytes, "adam7.png");
   CHECK(got == expected);
-  REQUIRE(seen.size() >= 32);
-  CHECK(std::is_sorted(seen.begin(), seen.end()));
-  CHECK(seen.front() < 0.05);
-  CHECK(seen.back() == 1.0);
+  mien::test::check_rising_progress(seen, 32, 0.05);
 
   int calls = 0;
   CHECK_THROWS_WITH_AS(mien::decode_image(interlaced_bytes, "adam7.png", 0, [&](double) { return ++calls < 3; }),
