@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mien/brow_limit.h"
 #include "mien/error.h"
 #include "mien/expression_texture.h"
 #include "mien/fold_limit.h"
@@ -72,8 +73,10 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 }
 
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
-  // A squint narrows the eye but never shuts it (lid_limit.h).
-  const Shape points = limit_lid_closure(rig.neutral, model.synthesize(rig.neutral, emotion));
+  // A squint narrows the eye but never shuts it (lid_limit.h); mixed frowns draw the
+  // brows together but never into one (brow_limit.h).
+  const Shape points =
+      limit_brow_gap(rig.neutral, limit_lid_closure(rig.neutral, model.synthesize(rig.neutral, emotion)));
   // Lips that would pass through each other on this face are held where they touch.
   // The triangle mode keeps its own mesh (the FCPs and the derived points) from folding;
   // the smooth mode the paper's mesh over the FCPs (its dense mesh follows a smooth field).
