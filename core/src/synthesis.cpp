@@ -7,6 +7,7 @@
 #include "mien/error.h"
 #include "mien/expression_texture.h"
 #include "mien/fold_limit.h"
+#include "mien/jaw_limit.h"
 #include "mien/lid_limit.h"
 #include "mien/model.h"
 #include "mien/mouth_interior.h"
@@ -74,9 +75,11 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
   // A squint narrows the eye but never shuts it (lid_limit.h); mixed frowns draw the
-  // brows together but never into one (brow_limit.h).
+  // brows together but never into one (brow_limit.h); mixed jaw drops open the mouth
+  // less than their sum, never past what a jaw opens (jaw_limit.h).
+  const Shape& n = rig.neutral;
   const Shape points =
-      limit_brow_gap(rig.neutral, limit_lid_closure(rig.neutral, model.synthesize(rig.neutral, emotion)));
+      limit_jaw_drop(n, limit_brow_gap(n, limit_lid_closure(n, model.synthesize(n, emotion))));
   // Lips that would pass through each other on this face are held where they touch.
   // The triangle mode keeps its own mesh (the FCPs and the derived points) from folding;
   // the smooth mode the paper's mesh over the FCPs (its dense mesh follows a smooth field).

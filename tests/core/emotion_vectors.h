@@ -13,4 +13,12 @@ inline EmotionVector single(std::size_t e, double t) {
   return v;
 }
 
+/// Emotions by name: `a` at ta, and `b` (if given) at tb, the others at 0.
+inline EmotionVector named(const char* a, double ta, const char* b = nullptr, double tb = 0.0) {
+  EmotionVector v{};
+  v[static_cast<std::size_t>(emotion_index(a))] = ta;
+  if (b) v[static_cast<std::size_t>(emotion_index(b))] = tb;
+  return v;
+}
+
 }  // namespace mien::test

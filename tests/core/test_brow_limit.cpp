@@ -16,17 +16,12 @@
 #include "mien/model.h"
 #include "mien/synthesis.h"
 #include "test_common.h"
+#include "core/emotion_vectors.h"
 
 using namespace mien;
+using mien::test::named;
 
 namespace {
-
-EmotionVector mix(const char* a, double ta, const char* b = nullptr, double tb = 0.0) {
-  EmotionVector v{};
-  v[static_cast<std::size_t>(emotion_index(a))] = ta;
-  if (b) v[static_cast<std::size_t>(emotion_index(b))] = tb;
-  return v;
-}
 
 /// Motion of point i along (x) and across (y) the neutral face's eye line, base units.
 Vec2 motion_in_frame(const Shape& neutral, const Shape& s, std::size_t i) {
@@ -51,7 +46,7 @@ TEST_CASE("brow limit: sad + angry and angry + fear keep 45% of the brows' gap o
     ++faces;
     const Shape& neutral = r->points;
     const double gap = brow_gap(neutral, neutral);
-    for (const EmotionVector& v : {mix("sad", 1, "angry", 1), mix("angry", 1, "fear", 1)}) {
+    for (const EmotionVector& v : {named("sad", 1, "angry", 1), named("angry", 1, "fear", 1)}) {
       CAPTURE(format_emotion(v));
       const Shape raw = model->synthesize(neutral, v);
       const Shape limited = limit_brow_gap(neutral, raw);
@@ -102,7 +97,7 @@ TEST_CASE("brow limit: a single emotion is held only where it would pinch; every
     const double gap = brow_gap(r->points, r->points);
     for (std::size_t e = 0; e < kEmotionCount; ++e)
       for (int k = 1; k <= 10; ++k) {
-        const Shape raw = model->synthesize(r->points, mix(kEmotionNames[e].data(), k / 10.0));
+        const Shape raw = model->synthesize(r->points, named(kEmotionNames[e].data(), k / 10.0));
         const Shape limited = limit_brow_gap(r->points, raw);
         if (brow_gap(r->points, raw) >= kMinBrowGap * gap) {
           CHECK(limited == raw);
@@ -120,7 +115,7 @@ TEST_CASE("brow limit: a single emotion is held only where it would pinch; every
   CHECK(held[1] < held[2]);
   int smiles = 0;
   for (const FacePair& p : set.pairs("dlib", "smile", "neutral")) {
-    const Shape raw = model->synthesize(p.neutral->points, mix("happy", 1.0));
+    const Shape raw = model->synthesize(p.neutral->points, named("happy", 1.0));
     smiles += limit_brow_gap(p.neutral->points, raw) == raw;
   }
   CHECK(smiles == 69);
@@ -132,7 +127,7 @@ TEST_CASE("brow limit: on the bundled default face every single emotion comes ba
   const auto model = load_model(test::assets() / "models" / "additive.json");
   for (std::size_t e = 0; e < kEmotionCount; ++e)
     for (int k = 1; k <= 100; ++k) {
-      const Shape raw = model->synthesize(a.points, mix(kEmotionNames[e].data(), k / 100.0));
+      const Shape raw = model->synthesize(a.points, named(kEmotionNames[e].data(), k / 100.0));
       CHECK(limit_brow_gap(a.points, raw) == raw);
     }
 }
@@ -148,7 +143,7 @@ TEST_CASE("brow limit: along a slider the gap shrinks, then holds; the bundled f
   bool engaged = false;
   for (int k = 0; k <= 100; ++k) {
     CAPTURE(k);
-    const Shape raw = model->synthesize(neutral, mix("angry", 1.0, "fear", k / 100.0));
+    const Shape raw = model->synthesize(neutral, named("angry", 1.0, "fear", k / 100.0));
     const Shape limited = limit_brow_gap(neutral, raw);
     const double g = brow_gap(neutral, limited);
     const double in = motion_in_frame(neutral, limited, 4).x;  // + = towards the midline
@@ -166,7 +161,7 @@ TEST_CASE("brow limit: along a slider the gap shrinks, then holds; the bundled f
   CHECK(previous_gap == doctest::Approx(kMinBrowGap * gap).epsilon(1e-9));
   // synthesize_face applies it: every front end gets the two brows.
   const FaceRig rig = build_face_rig(neutral, 675, 675);
-  for (const EmotionVector& v : {mix("sad", 1, "angry", 1), mix("angry", 1, "fear", 1)}) {
+  for (const EmotionVector& v : {named("sad", 1, "angry", 1), named("angry", 1, "fear", 1)}) {
     const Shape points = synthesize_face(rig, *model, v).points;
     CHECK(brow_gap(neutral, points) >= kMinBrowGap * gap * (1 - 1e-9));
   }
@@ -188,12 +183,12 @@ TEST_CASE("brow limit: the paper's five mixtures on the bundled default face") {
   const char* pairs[][2] = {{"happy", "sad"}, {"sad", "angry"}, {"angry", "fear"}, {"fear", "surprised"},
                             {"happy", "surprised"}};
   for (const auto& p : pairs) {
-    CAPTURE(p[0]);
-    CAPTURE(p[1]);
-    const Shape raw = model->synthesize(n, mix(p[0], 1, p[1], 1));
+    const std::string name = std::string(p[0]) + "+" + p[1];
+    CAPTURE(name);
+    const Shape raw = model->synthesize(n, named(p[0], 1, p[1], 1));
     const Shape limited = limit_brow_gap(n, raw);
     const double g = brow_gap(n, raw), l = brow_gap(n, limited);
-    MESSAGE(std::string(p[0]) << "+" << p[1] << ": " << g * base << " -> " << l * base << " px (points 4-5: "
+    MESSAGE(name << ": " << g * base << " -> " << l * base << " px (points 4-5: "
                  << glm::distance(raw[4], raw[5]) << " -> " << glm::distance(limited[4], limited[5]) << " px)");
     if (g >= kMinBrowGap * gap) CHECK(limited == raw);
     else CHECK(l * base == doctest::Approx(kMinBrowGap * 43.06).epsilon(1e-3));

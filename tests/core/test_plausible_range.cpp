@@ -15,6 +15,7 @@
 #include "mien/face_set.h"
 #include "mien/fold_limit.h"
 #include "mien/image.h"
+#include "mien/jaw_limit.h"
 #include "mien/model.h"
 #include "mien/synthesis.h"
 #include "test_common.h"
@@ -25,9 +26,13 @@ using namespace mien;
 namespace {
 
 // Bounds, in base units (the inner eye corner distance, ~32 mm). The largest apex motion
-// of one emotion is surprise's jaw drop, 0.55 base at the lower lip; a mixture of two
-// emotions may add two such motions (fear + surprised opens the mouth 0.85 base).
-constexpr double kSingleBound = 0.6;
+// of one emotion is surprise's jaw drop, 0.77 base at the lower lip (1.4 AU26, 25 mm; it
+// was 0.55 with 1.0 AU26, and the bound 0.6, until the jaw limiter): the single bound is
+// the jaw limiter's knee (jaw_limit.h), below which every single emotion's jaw is the
+// model's. A mixture of two emotions may add two such motions; the jaw limiter bends
+// their sum towards kMaxJawDrop (1.3 base), and fear + surprised, the widest, opens the
+// mouth 0.99 base (1.05 without the limiter).
+constexpr double kSingleBound = kJawKnee;
 constexpr double kMixtureBound = 1.0;
 // Smooth: no FCP moves further than this between slider values 0.01 apart (a slope of 4
 // base per unit; the steepest degree curve, c(0.9 -> 1.0), moves surprise's lower lip
@@ -102,7 +107,7 @@ struct Tally {
   int rough = 0;           // steps beyond kStepBound
   int backsteps = 0;       // steps that move back along the apex direction at all
   int not_monotone = 0;    // ... by more than kMonotoneSlack
-  int limited = 0;         // results the fold limiter changed
+  int limited = 0;         // results the limiters changed (synthesize_face != the model)
   double largest = 0.0;    // base
   double largest_step = 0.0;
 };
@@ -183,14 +188,16 @@ TEST_CASE("plausible range: every bundled model, every emotion over the range an
                  << ", largest move " << tally.largest << " base, largest step " << tally.largest_step
                  << " base, rough steps " << tally.rough << ", back steps " << tally.backsteps << " (beyond the slack "
                  << tally.not_monotone << ")"
-                 << ", limited by the fold or lid limiter " << tally.limited);
+                 << ", changed by the limiters (lid, brow, jaw, fold) " << tally.limited);
     CHECK(tally.folded == 0);
     if (kind == "rbn1") {
       // The paper's RBN1 swings between its neutral and its first happy degree (0.6): its
       // exact interpolation of nearly equal Gaussians (cond 1.9e7) moves the mouth by
       // 0.65 base at happy = 0.1 (README, "RBN1 and mixtures"). The fold limiter keeps it
-      // from folding; its bound and smoothness are its own, measured, not promised.
-      CHECK(tally.largest > kSingleBound);
+      // from folding; its bound and smoothness are its own, measured, not promised (its
+      // largest move, 0.78 base, now falls under the single bound raised for surprise's
+      // jaw; its swing shows as rough steps).
+      CHECK(tally.rough > 0);
       continue;
     }
     CHECK(tally.over_bound == 0);
