@@ -6,6 +6,7 @@
 #include "mien/brow_limit.h"
 #include "mien/error.h"
 #include "mien/expression_texture.h"
+#include "mien/eye_interior.h"
 #include "mien/fold_limit.h"
 #include "mien/jaw_limit.h"
 #include "mien/lid_limit.h"
@@ -127,6 +128,11 @@ ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, 
   return draw_mouth_interior(neutral_photo, rig, face.points);
 }
 
+ImageLayer eye_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
+  if (!rig.options.eye_interior) return {};
+  return draw_eye_interior(neutral_photo, rig, face);
+}
+
 ImageLayer expression_texture_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
   if (!rig.options.expression_texture) return {};
   return draw_expression_texture(neutral_photo, rig, face);
@@ -160,7 +166,13 @@ ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above) {
 }
 
 ImageLayer overlay_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face) {
-  return stack_layers(expression_texture_layer(neutral_photo, rig, face), mouth_interior_layer(neutral_photo, rig, face));
+  // The eyeball is seen through the lids' opening as the mouth's interior is through the
+  // lips': both go over the skin's folds and shading, which belong outside the openings
+  // (a fold's soft edge reaching into the aperture would otherwise grey the new white).
+  // The two openings never overlap, so their order between them does not matter.
+  const ImageLayer skin = expression_texture_layer(neutral_photo, rig, face);
+  return stack_layers(stack_layers(skin, eye_interior_layer(neutral_photo, rig, face)),
+                      mouth_interior_layer(neutral_photo, rig, face));
 }
 
 namespace {

@@ -13,8 +13,9 @@
 // in pixels, so the GL renderer draws the same triangles (app/gl) and tests can
 // inspect every step.
 //
-// The mouth interior (what shows between lips that part further than in the photo) and
-// the expression texture (the folds an expression makes in the skin) are RGBA layers in
+// The mouth interior (what shows between lips that part further than in the photo), the
+// eye interior (the eyeball under lids that open further) and the expression texture
+// (the folds an expression makes in the skin) are RGBA layers in
 // destination pixels, stacked into one (overlay_layer) and composited over the warped
 // photo, so the CPU and the GPU paths draw the same layer.
 
@@ -61,6 +62,8 @@ struct SynthesisOptions {
   bool mouth_interior = true;
   /// Draw the expression's folds and wrinkles (expression_texture.h) over the warp.
   bool expression_texture = true;
+  /// Draw the eyeball unstretched where the lids open wider than in the neutral photo.
+  bool eye_interior = true;
 };
 
 struct SmoothWarpRig;  // smooth_warp.h: the smooth mode's precomputed field
@@ -120,6 +123,10 @@ struct ImageLayer {
 /// the rig's options disable it or the lips part no further than in the photo.
 ImageLayer mouth_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
+/// The eyeball to draw over the warped photo where an eye opens wider than in the
+/// photo (eye_interior.h): empty when the rig's options disable it or no eye widens.
+ImageLayer eye_interior_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
+
 /// The folds and wrinkles of this expression (expression_texture.h), shaped by the
 /// neutral photo's skin: empty when the rig's options disable them or the face is at its
 /// neutral.
@@ -130,7 +137,8 @@ ImageLayer expression_texture_layer(const Image& neutral_photo, const FaceRig& r
 ImageLayer stack_layers(const ImageLayer& below, const ImageLayer& above);
 
 /// Everything drawn over the warped photo, as the one layer every front end (CPU and
-/// GL) composites: the expression texture, with the mouth interior over it.
+/// GL) composites: the expression texture, the eye interior over it, the mouth interior
+/// over both.
 ImageLayer overlay_layer(const Image& neutral_photo, const FaceRig& rig, const SynthesizedFace& face);
 
 /// destination = layer over destination, per channel
