@@ -26,15 +26,15 @@ constexpr double kFeather = 0.016;      ///< width of its soft edge (at least a 
 /// The neutral photo's band just under its upper lid curve (lash shadow, the lid's own
 /// margin, and the lash line itself where a lid runs lower than the curve) is no eyeball
 /// once the lid has gone up: the fill replaces it, blended over kFillBlend. Replacing
-/// real eyeball there costs little: the fill is the same sclera colour and mirrored iris.
+/// real eyeball there costs little: the fill is the same sclera colour and iris rings.
 constexpr double kNeutralLidBand = 0.045, kFillBlend = 0.02;
 /// A pixel of the neutral iris this much brighter (luma) than the fill's is a catchlight.
 constexpr double kCatchlight = 40.0;
 /// The raised lid and its lashes shade the eyeball under them.
 constexpr double kLidShadow = 0.5, kLidShadowWidth = 0.1;
-/// A human iris spans about 0.39 of the eye's corner-to-corner length (11.7 of 30 mm);
-/// a detected diameter is kept within these shares of that length.
-constexpr double kIrisRadiusMin = 0.14, kIrisRadiusMax = 0.25, kIrisRadiusTypical = 0.2;
+/// A detected iris radius is kept within these shares of the eye's corner-to-corner
+/// length (London faces: 0.21-0.25; a typical one where none is found).
+constexpr double kIrisRadiusMin = 0.17, kIrisRadiusMax = 0.27, kIrisRadiusTypical = 0.22;
 /// Contrast (grey levels) between the iris and the sclera below which no iris is found.
 constexpr double kIrisContrast = 12.0;
 constexpr int kLidSamples = 24;      ///< segments of each lid curve carried through the warp
@@ -215,7 +215,7 @@ std::array<EyeRgb, kScleraBins> sclera_profile(const Image& photo, const EyeLidF
       if (q.x <= 0.03 || q.x >= 0.97) continue;
       const double a = rest.upper(q.x), b = rest.lower(q.x), open = b - a;
       if (open < 1.5 || q.y < a + 0.25 * open || q.y > b - 0.2 * open) continue;
-      if (glm::distance(p, iris.centre) < iris.radius + 1.0) continue;
+      if (glm::distance(p, iris.centre) < 1.15 * iris.radius + 1.0) continue;  // clear of the limbus
       bins[static_cast<std::size_t>(std::min(kScleraBins - 1, int(q.x * kScleraBins)))].push_back(eye_sample(photo, p));
     }
   std::array<EyeRgb, kScleraBins> colour{};
@@ -264,6 +264,28 @@ EyeRgb sclera_at(const std::array<EyeRgb, kScleraBins>& profile, double u) {
   return eye_mix(profile[static_cast<std::size_t>(i)], profile[static_cast<std::size_t>(i) + 1], f - i);
 }
 
+/// The colour of the iris where the neutral lids hid it, at rest-frame point (u, v): the
+/// photo's iris at the same radius from its centre (irises are rings: limbus, stroma,
+/// pupil), at the nearest angle toward the horizontal that the photo shows, below the
+/// upper lid's band `upper_margin` and above the lower lid by `lower_margin` (pixels).
+/// A radius no row shows is taken from the mirror image below the centre.
+EyeRgb hidden_iris(const Image& photo, const EyeLidFrame& rest, Vec2 centre, double u, double v, double upper_margin,
+                   double lower_margin) {
+  const double dx = (u - centre.x) * rest.length, dy = v - centre.y;
+  const double radius = std::sqrt(dx * dx + dy * dy), side = dx < 0 ? -1.0 : 1.0;
+  const auto visible = [&](double cu, double cv) {
+    return cu > 0.0 && cu < 1.0 && cv > rest.upper(cu) + upper_margin && cv < rest.lower(cu) - lower_margin;
+  };
+  for (int k = 0; k <= 32; ++k) {
+    const double ky = dy * (1.0 - k / 32.0);
+    const double kx = side * std::sqrt(std::max(0.0, radius * radius - ky * ky));
+    const double cu = centre.x + kx / std::max(rest.length, 1e-9), cv = centre.y + ky;
+    if (visible(cu, cv)) return eye_sample(photo, rest.at(cu, cv));
+  }
+  const double lo = rest.upper(u) + upper_margin, hi = rest.lower(u) - lower_margin;
+  return eye_sample(photo, rest.at(u, lo < hi ? std::clamp(2.0 * centre.y - v, lo, hi) : 0.5 * (lo + hi)));
+}
+
 std::uint8_t eye_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))); }
 
 }  // namespace
@@ -303,7 +325,9 @@ IrisEstimate find_iris(const Image& photo, const Shape& neutral, int eye) {
   std::sort(values.begin(), values.end());
   const double bright = values[values.size() * 85 / 100];
   if (bright - *darkest < kIrisContrast) return typical;
-  const double threshold = *darkest + 0.5 * (bright - *darkest);
+  // Closer to the sclera than to the pupil: a light (blue, grey) iris is nearer the
+  // sclera's luma than the pupil's, and its limbus is the edge that counts.
+  const double threshold = bright - 0.42 * (bright - *darkest);
   // The dark run around the darkest column, its ends interpolated to the threshold.
   const auto s = [&](int i) { return smooth[static_cast<std::size_t>(i)]; };
   int a = m, b = m;
@@ -422,18 +446,15 @@ ImageLayer draw_eye_interior(const Image& photo, const FaceRig& rig, const Synth
             detail::smoothstep(rl + 0.5, rl + 1.5, vr));
         EyeRgb colour = eye_sample(photo, source);
         if (fill > 0.0) {
-          // Uncovered eyeball: the iris's circle continued, its texture mirrored from the
-          // visible half below its centre; sclera around it.
+          // Uncovered eyeball: the iris's circle continued, its rings from the part the
+          // photo shows (hidden_iris); sclera around it.
           EyeRgb ball = sclera_at(sclera, u);
           const double d = glm::distance(source, iris.centre);
           const double in_iris = 1.0 - detail::smoothstep(iris.radius - 0.7, iris.radius + 0.7, d);
           if (in_iris > 0.0) {
-            const double lo = ru + (kNeutralLidBand + kFillBlend) * base, hi = rl - 0.02 * base;
-            const double mirrored = 2.0 * iris_local.y - vr;
-            const double vm = lo < hi ? std::clamp(mirrored, lo, hi) : 0.5 * (ru + rl);
-            EyeRgb iris_colour = eye_sample(photo, rest.at(u, vm));
+            EyeRgb iris_colour = hidden_iris(photo, rest, iris_local, u, vr, (kNeutralLidBand + kFillBlend) * base, 0.02 * base);
             // A catchlight is the light's reflection on the cornea: it stays where the photo
-            // has it, under the neutral lid line as much as above the mirrored iris.
+            // has it, under the neutral lid line as much as over the continued iris.
             if (vr > ru && eye_luma(colour) > eye_luma(iris_colour) + kCatchlight) iris_colour = colour;
             ball = eye_mix(ball, iris_colour, in_iris);
           }

@@ -48,7 +48,7 @@ double luma3(const Image& image, int x, int y) {
 struct IrisColumn {
   int x = 0;
   double iris = 0, sclera = 0;
-  double width = 0;  ///< the iris's dark run along the eye's middle row, pixels
+  double width = 0;  ///< the iris's run along the eye's middle row darker than threshold(), pixels
   double threshold() const { return 0.5 * (iris + sclera); }
 };
 
@@ -78,10 +78,19 @@ IrisColumn iris_column(const Image& photo, const Shape& p, int eye) {
     a = b + 1;
   }
   c.x = from + (best_a + best_b) / 2;
-  c.width = best_b - best_a + 1;
   std::vector<double> iris(row.begin() + best_a, row.begin() + best_b + 1);
   std::sort(iris.begin(), iris.end());
   c.iris = iris[iris.size() / 2];
+  // The width at the threshold the height is measured with (iris to sclera half-way),
+  // so that a circle measures as wide as tall.
+  int a = c.x - from, b = a;
+  const auto dark = [&](int i) { return i >= 0 && i < static_cast<int>(row.size()) && row[static_cast<std::size_t>(i)] < c.threshold(); };
+  const auto bridged = [&](int i, int step) { return dark(i) || dark(i + step) || dark(i + 2 * step); };
+  while (a > 0 && bridged(a - 1, -1)) --a;
+  while (b + 1 < static_cast<int>(row.size()) && bridged(b + 1, 1)) ++b;
+  while (!dark(a) && a < b) ++a;
+  while (!dark(b) && b > a) --b;
+  c.width = b - a + 1;
   return c;
 }
 

@@ -16,7 +16,7 @@
 //    sclera keep their neutral size and place while the lid opens over them;
 //  - where that lands outside the neutral aperture (the band the raised lid uncovers, and
 //    the lid's own shadow just under the neutral lid line), a fill: the iris's hidden top
-//    continued as a circle (its texture mirrored from the visible lower half), the rest
+//    continued as a circle (each ring's colour from where the photo shows that ring), the rest
 //    sclera in the photo's own sclera colour either side of the iris, with a soft shadow
 //    under the raised lid.
 // An eye that narrows or keeps its opening gets nothing; the layer fades in over the
@@ -47,7 +47,7 @@ struct IrisEstimate {
   Vec2 centre{0, 0};
   double radius = 0;
   /// False when the eye's columns showed no dark blob with enough contrast: centre and
-  /// radius are then the typical ones (mid-eye, 0.2 of the eye's length).
+  /// radius are then the typical ones (mid-eye, 0.22 of the eye's length).
   bool found = false;
 };
 
