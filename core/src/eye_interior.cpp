@@ -337,6 +337,22 @@ IrisEstimate find_iris(const Image& photo, const Shape& neutral, int eye) {
   double ua = u[static_cast<std::size_t>(a)], ub = u[static_cast<std::size_t>(b)];
   if (a > 0) ua -= step * (threshold - s(a)) / std::max(1e-9, s(a - 1) - s(a));
   if (b + 1 < n) ub += step * (threshold - s(b)) / std::max(1e-9, s(b + 1) - s(b));
+  // The limbus is the steepest rise on each side of the darkest column, 0.12-0.34 of the
+  // eye's length from it: a shadowed sclera or a corner's lashes can stay under any
+  // threshold and run the dark run into the corner (London 013). The run's end is kept
+  // where no rise beats kIrisContrast over 2 px.
+  const int k = std::max(1, static_cast<int>(std::lround(n / (0.8 * f.length))));  // samples per pixel
+  const auto limbus = [&](int dir, double fallback) {
+    double best = kIrisContrast, at = fallback;
+    for (int i = m + dir * static_cast<int>(0.12 / step); i - k >= 0 && i + k < n && std::abs(i - m) * step <= 0.34; i += dir) {
+      if (s(i - k) > 1e8 || s(i + k) > 1e8) continue;
+      const double rise = dir * (s(i + k) - s(i - k));
+      if (rise > best) best = rise, at = u[static_cast<std::size_t>(i)];
+    }
+    return at;
+  };
+  ua = limbus(-1, ua);
+  ub = limbus(1, ub);
   IrisEstimate iris;
   iris.found = true;
   iris.radius = std::clamp(0.5 * (ub - ua) * f.length, kIrisRadiusMin * f.length, kIrisRadiusMax * f.length);

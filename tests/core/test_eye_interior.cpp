@@ -164,11 +164,12 @@ TEST_CASE("eye interior: widened eyes keep a round iris of neutral size on Londo
                         {"fear=1,surprised=1", emotion_of({{"fear", 1.0}, {"surprised", 1.0}})}};
   // With the layer the iris is the neutral one, uncovered: at least as tall as it showed
   // in the photo and at most as tall as it is wide (a circle: the raised lid uncovers the
-  // top a neutral lid hides, up to 8 px here), give or take 1.5 px of a dark edge's
-  // sampling; below the neutral lid line the eyeball is the photo's, within 8 levels on
-  // average (the corners move a little with the face; JPEG noise). Without it the warp
-  // stretches it: taller than wide, and far from the photo's eyeball.
-  constexpr double kSlackPx = 1.5, kSameEyeball = 8.0;
+  // top a neutral lid hides, up to 8 px here), give or take 2.5 px (a limbus fades over
+  // about 2 px, so a threshold across it and one down it can disagree by that); below
+  // the neutral lid line the eyeball is the photo's, within 8 levels on average (the
+  // corners move a little with the face; JPEG noise). Without it the warp stretches it:
+  // far from the photo's eyeball.
+  constexpr double kSlackPx = 2.5, kSameEyeball = 8.0;
   for (const WarpMode mode : {WarpMode::triangles, WarpMode::smooth})
     for (const Case& c : cases) {
       CAPTURE(warp_mode_name(mode));
@@ -232,7 +233,7 @@ TEST_CASE("eye interior: widened eyes keep a round iris of neutral size on Londo
     const double neutral = iris_height(photo, rig.neutral, e, column);
     const double h_with = iris_height(with, face.points, e, column);
     INFO("at twice the size: neutral " << neutral << " px (width " << column.width << "), with the layer " << h_with);
-    CHECK(h_with >= neutral - 2 * kSlackPx);
+    CHECK(h_with >= neutral - 2 * kSlackPx);  // twice the pixels: twice the edge's blur
     CHECK(h_with <= column.width + 2 * kSlackPx);
     CHECK(eyeball_difference(with, photo, rig.neutral, e, column) <= kSameEyeball);
     CHECK(eyeball_difference(without, photo, rig.neutral, e, column) > kSameEyeball);
