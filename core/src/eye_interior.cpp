@@ -16,11 +16,11 @@ using EyeRgb = std::array<double, 3>;
 
 // --- Proportions, in base units (inner eye corner to inner eye corner) unless said.
 // Chosen by eye on London faces (base about 62 px) and the bundled faces.
-/// The layer starts this far below the warped upper lid curve; negative: above it, into
-/// the lash line's lower edge, which the lid curve (through three FCPs) runs 1-3 px
-/// under on London faces. The fill there is in the lid's deepest shadow, as dark as
-/// the lashes, so overlapping them hides the warp's stretched sliver of eyeball instead.
-constexpr double kLashInset = -0.012;
+/// The layer starts this far below the warped upper lid curve, which is fitted to the lash
+/// line's lower edge (fit_upper_lid): its soft edge then ends inside the lashes, which stay
+/// the photo's. (Before the fit the FCP curve ran 1-3 px under London lash lines and the
+/// layer had to reach 0.012 base above it.)
+constexpr double kLashInset = 0.0;
 constexpr double kLowerInset = 0.006;   ///< ... and ends this far above the warped lower lid line
 constexpr double kFeather = 0.016;      ///< width of its soft edge (at least a pixel)
 /// The neutral photo's band just under its upper lid curve (lash shadow, the lid's own
