@@ -28,6 +28,8 @@ constexpr double kCavityFalloff = 0.08;      ///< light from the lips fades over
 /// (fraction of L, and pixels): then its teeth are the teeth, carried by the upper lip.
 constexpr double kPhotoOpening = 0.06, kPhotoOpeningPx = 3.0;
 constexpr double kPhotoTeethLuma = 0.9;  ///< ... and its mean luma is this much of the skin's
+/// ... and its mean colour at most this share of the lips' saturation: teeth are off-white.
+constexpr double kPhotoTeethSaturation = 0.75;
 /// Nothing to draw unless the opening grew by more than this (pixels) somewhere.
 constexpr double kMinGrowthPx = 1.0;
 /// The inner lip lines' bow away from the chords (1 = a parabola) and their sampling.
@@ -244,6 +246,12 @@ TeethTable tabulate_teeth(std::size_t samples, double length) {
 
 std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))); }
 
+/// HSV's saturation of a mean colour: (max - min) / max, 0 for black.
+double saturation(const Rgb& c) {
+  const double hi = std::max({c[0], c[1], c[2]}), lo = std::min({c[0], c[1], c[2]});
+  return hi > 0.0 ? (hi - lo) / hi : 0.0;
+}
+
 }  // namespace
 
 std::vector<Vec2> LipOpening::polygon() const {
@@ -314,13 +322,15 @@ MouthTones sample_mouth_tones(const Image& photo, const FaceRig& rig) {
     });
   tones.lips = count > 0 ? scale(sum, 1.0 / count) : Rgb{150, 90, 90};
 
-  double opening_sum = 0.0;
+  Rgb opening_sum{};
   int opening_count = 0;
   grid_inside(photo, inner_lip_opening(rig, neutral).polygon(), step, [&](int x, int y) {
-    opening_sum += luma(texel(photo, x, y));
+    const Rgb c = texel(photo, x, y);
+    for (int k = 0; k < 3; ++k) opening_sum[k] += c[k];
     ++opening_count;
   });
-  tones.opening_luma = opening_count > 0 ? opening_sum / opening_count : 0.0;
+  tones.opening = opening_count > 0 ? scale(opening_sum, 1.0 / opening_count) : Rgb{};
+  tones.opening_luma = luma(tones.opening);
 
   // Cheeks: halfway from each lower eyelid to the mouth corner below it, lateral to the
   // nose wings and above the nasolabial folds.
@@ -345,6 +355,18 @@ MouthTones sample_mouth_tones(const Image& photo, const FaceRig& rig) {
   for (int k = 0; k < 3; ++k) tint[k] = white[k] * std::pow(std::max(1.0, tones.skin[k]) / skin_luma, 0.12);
   tones.teeth = scale(tint, teeth_luma / luma(tint));
   return tones;
+}
+
+/// The photo's opening holds teeth (not a dark gap, not lip): brighter than the skin on
+/// average, and off-white. Brightness alone took the lips of London 082 and 126 for
+/// teeth: dlib put their inner lip lines 0.07 and 0.18 base apart on closed mouths, over
+/// lips brighter than the dark skin around them (opening 1.13 and 1.06 times the skin's
+/// luma), so their smiles showed the lips' own pink carried into the opening. Their
+/// openings are as saturated as the lips (1.19 and 1.07 times); the astronaut's teeth,
+/// the one bundled photo that shows them, 0.61 times.
+bool mouth_tones_show_teeth(const MouthTones& tones) {
+  if (tones.opening_luma < kPhotoTeethLuma * luma(tones.skin)) return false;
+  return tones.grey || saturation(tones.opening) <= kPhotoTeethSaturation * saturation(tones.lips);
 }
 
 ImageLayer draw_mouth_interior(const Image& photo, const FaceRig& rig, const Shape& synthesized) {
@@ -386,10 +408,8 @@ ImageLayer draw_mouth_interior(const Image& photo, const FaceRig& rig, const Sha
   if (growth <= kMinGrowthPx) return {};
 
   const MouthTones tones = sample_mouth_tones(photo, rig);
-  // The photo shows teeth of its own when its opening is tall enough and brighter than
-  // the skin on average (a dark or lip-coloured gap is no better than our interior).
-  const bool photo_interior = rest_height >= std::max(kPhotoOpeningPx, kPhotoOpening * rest_frame.length) &&
-                              tones.opening_luma >= kPhotoTeethLuma * luma(tones.skin);
+  const bool photo_interior =
+      rest_height >= std::max(kPhotoOpeningPx, kPhotoOpening * rest_frame.length) && mouth_tones_show_teeth(tones);
   const TeethTable teeth = tabulate_teeth(samples, length);
   const Rgb cavity_tint = {tones.lips[0], tones.lips[1] * 0.8, tones.lips[2] * 0.82};
 

@@ -370,3 +370,36 @@ TEST_CASE("mouth interior: a closed mouth opens onto teeth under the upper lip a
     CHECK(luma(out, x, static_cast<int>(up.y + 0.55 * gap)) < 0.5 * lip_luma);
   }
 }
+
+TEST_CASE("mouth interior: the photo's own teeth are told from lips dlib left apart (London 082, 126)") {
+  // The astronaut shows her upper teeth: an opening mouth carries them. No London neutral
+  // photo shows teeth (the six whose dlib inner lip lines lie 0.05 base or more apart,
+  // 021 126 025 082 038 114, were looked at: closed lips), but on 082 and 126 the lips
+  // between those lines are brighter than the dark skin around them, which brightness
+  // alone took for teeth: their smiles showed lip pink inside the mouth.
+  const Image astronaut = load_image(asset_path("faces/astronaut.png"));
+  const FaceRig astronaut_rig =
+      build_face_rig(read_annotation(asset_path("faces/astronaut.fcp.json")).points, astronaut.width, astronaut.height);
+  CHECK(mouth_tones_show_teeth(sample_mouth_tones(astronaut, astronaut_rig)));
+
+  auto data = MIEN_REQUIRE_SHARED_DATA();
+  if (!data) return;
+  const auto set = FaceSet::load(*data / "london");
+  int faces = 0, brighter_than_skin = 0;
+  for (const FacePair& pair : set.pairs("dlib")) {
+    const Image photo = load_image(set.image_path(*pair.neutral));
+    const FaceRig rig = build_face_rig(pair.neutral->points, photo.width, photo.height);
+    const MouthTones tones = sample_mouth_tones(photo, rig);
+    CAPTURE(pair.neutral->subject);
+    CHECK_FALSE(mouth_tones_show_teeth(tones));
+    ++faces;
+    // The old rule, brightness alone, for the record: it fires on exactly the two faces above.
+    const double skin_luma = 0.299 * tones.skin[0] + 0.587 * tones.skin[1] + 0.114 * tones.skin[2];
+    if (tones.opening_luma >= 0.9 * skin_luma) {
+      ++brighter_than_skin;
+      CHECK((pair.neutral->subject == "082" || pair.neutral->subject == "126"));
+    }
+  }
+  CHECK(faces == 69);
+  CHECK(brighter_than_skin == 2);
+}

@@ -59,12 +59,18 @@ struct MouthTones {
   std::array<double, 3> skin{};   ///< per-channel median of two cheek patches
   std::array<double, 3> teeth{};  ///< off-white matched to the skin's brightness and tint
   double opening_luma = 0;        ///< mean luma inside the neutral opening (0: none)
+  std::array<double, 3> opening{};  ///< mean colour inside the neutral opening (0: none)
   bool grey = false;              ///< the photo has one or two channels
 };
 
 /// The tones of the rig's neutral face in `photo`. Samples on a grid of about 1/48 of
 /// the mouth width, so the cost does not grow with the photo.
 MouthTones sample_mouth_tones(const Image& photo, const FaceRig& rig);
+
+/// True when the tones say the photo's own opening shows teeth (brighter than the skin
+/// and off-white, less saturated than the lips; a grey photo by brightness alone): then
+/// an opening mouth carries the photo's teeth with the upper lip instead of drawing them.
+bool mouth_tones_show_teeth(const MouthTones& tones);
 
 /// The interior layer for `synthesized` FCPs on the rig's neutral face and photo:
 /// empty when the opening is nowhere more than a pixel taller than in the photo, when
