@@ -31,8 +31,12 @@ void App::open_queue(FaceQueue queue, const std::string& what) {
   state.previous_face_points.clear();
   // Auto-placed and reviewed are not in the points: they come back from the state file.
   const std::size_t restored = queue_states_.restore(state.queue);
+  const std::size_t outputs = state.queue.left_out_outputs();
   state.messages.info("queue: " + what + ", " + state.queue.counter_text() +
-                      (restored ? " (" + std::to_string(restored) + " auto-placed or reviewed, as left)" : ""));
+                      (restored ? " (" + std::to_string(restored) + " auto-placed or reviewed, as left)" : "") +
+                      (outputs ? "; left out " + std::to_string(outputs) + (outputs == 1 ? " image" : " images") +
+                                     " mien made (exports)"
+                               : ""));
   queue_go(0);
 }
 

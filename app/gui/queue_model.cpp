@@ -7,6 +7,7 @@
 #include "gui/state_folder.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
+#include "mien/output_mark.h"
 
 namespace mien::gui {
 namespace fs = std::filesystem;
@@ -57,13 +58,21 @@ void FaceQueue::add(const fs::path& photo_in, const fs::path& annotation_in, con
 
 FaceQueue FaceQueue::from_folder(const fs::path& folder, const Schema& schema) {
   std::vector<fs::path> photos;
+  std::size_t outputs = 0;
   std::error_code ec;
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file(ec) && is_photo_file(it->path())) photos.push_back(it->path());
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec) || !is_photo_file(it->path())) continue;
+    if (is_mien_output(it->path())) ++outputs;
+    else photos.push_back(it->path());
+  }
   if (ec) throw FileError(folder.string(), "cannot read the folder: " + ec.message());
-  if (photos.empty()) throw FileError(folder.string(), "holds no photo (.png, .jpg, .jpeg) to annotate");
+  if (photos.empty())
+    throw FileError(folder.string(), "holds no photo (.png, .jpg, .jpeg) to annotate" +
+                                         (outputs ? " (only " + std::to_string(outputs) + " images mien made)" : std::string()));
   std::sort(photos.begin(), photos.end());
-  return from_photos(photos, schema);
+  FaceQueue q = from_photos(photos, schema);
+  q.left_out_outputs_ = outputs;
+  return q;
 }
 
 FaceQueue FaceQueue::from_photos(const std::vector<fs::path>& photos, const Schema& schema) {

@@ -39,7 +39,8 @@ FaceState state_for_points(std::size_t points, std::size_t schema_size);
 
 class FaceQueue {
  public:
-  /// Photos in a folder (.png/.jpg/.jpeg, not recursive), sorted by name.
+  /// Photos in a folder (.png/.jpg/.jpeg, not recursive), sorted by name, leaving out
+  /// the PNGs mien wrote (output_mark.h: exported frames, animations, sheets).
   /// FileError when the folder cannot be read or holds no photo.
   static FaceQueue from_folder(const std::filesystem::path& folder, const Schema& schema);
   /// These photos, in this order (duplicates dropped).
@@ -54,6 +55,8 @@ class FaceQueue {
   const std::vector<QueueItem>& items() const { return items_; }
   QueueItem& item(std::size_t i) { return items_.at(i); }
   const QueueItem& item(std::size_t i) const { return items_.at(i); }
+  /// How many of the folder's images from_folder left out as mien's own outputs.
+  std::size_t left_out_outputs() const { return left_out_outputs_; }
   /// The face shown, or -1 before the first is opened.
   int current() const { return current_; }
   void set_current(int i) { current_ = i; }
@@ -85,6 +88,7 @@ class FaceQueue {
   void add(const std::filesystem::path& photo, const std::filesystem::path& annotation, const Schema& schema);
   std::vector<QueueItem> items_;
   int current_ = -1;
+  std::size_t left_out_outputs_ = 0;
 };
 
 /// True for .png/.jpg/.jpeg (any case).

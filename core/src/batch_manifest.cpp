@@ -1,4 +1,5 @@
 #include "mien/batch_manifest.h"
+#include "mien/output_mark.h"
 
 #include <algorithm>
 #include <cctype>
@@ -256,7 +257,8 @@ std::vector<fs::path> list_face_photos(const fs::path& folder) {
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     if (!entry.is_regular_file()) continue;
     const std::string ext = lower(entry.path().extension().string());
-    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") out.push_back(entry.path());
+    // A batch writing into (or run again on) its own folder must not take its outputs for faces.
+    if ((ext == ".png" || ext == ".jpg" || ext == ".jpeg") && !is_mien_output(entry.path())) out.push_back(entry.path());
   }
   if (ec) throw FileError(folder.string(), "cannot read the folder: " + ec.message());
   if (out.empty()) throw FileError(folder.string(), "no face photos here (.png, .jpg or .jpeg)");

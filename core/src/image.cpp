@@ -11,6 +11,7 @@
 #include <stb_image_write.h>
 
 #include "mien/error.h"
+#include "mien/output_mark.h"
 #include "mien/paths.h"
 #include "mien/assert.h"
 #include "jpeg_decoder.h"
@@ -215,7 +216,7 @@ void save_png(const std::filesystem::path& path, const Image& image) {
   if (!stbi_write_png_to_func(append_bytes, &encoded, image.width, image.height, image.channels,
                               image.pixels.data(), static_cast<int>(image.stride())))
     throw FileError(where, "PNG encoding failed");
-  write_file_atomically(path, encoded);
+  write_file_atomically(path, add_output_mark(std::move(encoded)));
 }
 
 Image convert_channels(const Image& image, int channels) {

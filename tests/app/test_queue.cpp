@@ -6,6 +6,7 @@
 #include "gui/queue_model.h"
 #include "mien/annotation.h"
 #include "mien/error.h"
+#include "mien/image.h"
 #include "test_common.h"
 
 using namespace mien;
@@ -40,6 +41,22 @@ TEST_CASE("FaceQueue: a folder's photos sorted by name, with the state their ann
   CHECK(q.item(2).state == FaceState::empty);
   CHECK(q.counter_text() == "1 of 4 done");
   CHECK(q.current() == -1);
+}
+
+TEST_CASE("FaceQueue: the PNGs mien wrote into the folder (exports) are not faces to annotate") {
+  const fs::path dir = mien::test::temp_dir("queue-outputs");
+  const Image pixels(8, 6, 3, 128);
+  save_png(dir / "exported_mix.png", pixels);
+  save_png(dir / "frame_000.png", pixels);
+  touch(dir / "face.jpg");
+  FaceQueue q = FaceQueue::from_folder(dir, Schema::fcp30());
+  REQUIRE(q.size() == 1);
+  CHECK(q.item(0).photo == dir / "face.jpg");
+  CHECK(q.left_out_outputs() == 2);
+  // Only mien's outputs: still an error, and it says why the folder looked empty.
+  fs::remove(dir / "face.jpg");
+  CHECK_THROWS_WITH_AS(FaceQueue::from_folder(dir, Schema::fcp30()),
+                       doctest::Contains("only 2 images mien made"), FileError);
 }
 
 TEST_CASE("FaceQueue: an empty or missing folder is a FileError naming it") {

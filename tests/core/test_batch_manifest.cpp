@@ -6,6 +6,7 @@
 #include "mien/batch_manifest.h"
 #include "mien/emotion.h"
 #include "mien/error.h"
+#include "mien/image.h"
 #include "test_common.h"
 
 using namespace mien;
@@ -99,6 +100,7 @@ TEST_CASE("batch: emotion lists, labels and the cross product of faces and emoti
   write(dir / "a.PNG", "x");
   write(dir / "a.fcp.json", "{}");
   write(dir / "notes.txt", "x");
+  mien::save_png(dir / "a_happy1.png", Image(4, 4, 3, 200));  // a batch's own output, run into its folder
   const auto faces = list_face_photos(dir);
   REQUIRE(faces.size() == 2);
   CHECK(faces[0].filename() == "a.PNG");

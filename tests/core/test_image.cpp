@@ -69,7 +69,7 @@ TEST_CASE("image: PNG round trip is exact for grey, grey+alpha, RGB and RGBA") {
   for (int c : {1, 2, 3, 4}) {
     INFO(c, " channels");
     const Image img = random_image(37, 23, c, static_cast<unsigned>(c));
-    const fs::path p = dir / ("c" + std::to_string(c) + ".png");
+    const fs::path p = dir / (std::to_string(c) + "-channels.png");
     mien::save_png(p, img);
     const Image back = mien::load_image(p);
     CHECK(back.width == 37);
@@ -159,13 +159,14 @@ TEST_CASE("image: a PNG whose pixel data fail their CRC is refused, naming the c
   const std::string png = mien::read_file(dir / "good.png");
   const auto idat = png.find("IDAT");
   REQUIRE(idat != std::string::npos);
+  // (Chunk 0 is IHDR, 1 mien's output mark, output_mark.h.)
   // One bit flipped in the compressed pixels, the chunk structure left whole: stb_image
   // alone decodes some such files into a wrong picture without complaint.
   std::string damaged = png;
   damaged[idat + 4 + 10] = static_cast<char>(damaged[idat + 4 + 10] ^ 0x01);
   write_bytes(dir / "damaged.png", damaged);
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "damaged.png"),
-                       doctest::Contains("damaged.png: corrupt PNG: chunk 1 (IDAT) fails its CRC check"), mien::FileError);
+                       doctest::Contains("damaged.png: corrupt PNG: chunk 2 (IDAT) fails its CRC check"), mien::FileError);
   // Control: the undamaged file loads and round-trips exactly.
   CHECK(mien::load_image(dir / "good.png").pixels == picture.pixels);
 }

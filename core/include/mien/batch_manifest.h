@@ -44,7 +44,8 @@ std::vector<EmotionVector> parse_emotion_list(const std::string& text);
 /// A file-name-safe label for an emotion vector: "happy1", "happy0.5_fear0.5", "neutral".
 std::string emotion_label(const EmotionVector& emotion);
 
-/// The photos (.png, .jpg, .jpeg, any case) directly in `folder`, sorted by name.
+/// The photos (.png, .jpg, .jpeg, any case) directly in `folder`, sorted by name,
+/// leaving out the PNGs mien wrote (output_mark.h).
 /// FileError when the folder cannot be read or holds none.
 std::vector<std::filesystem::path> list_face_photos(const std::filesystem::path& folder);
 

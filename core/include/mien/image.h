@@ -54,7 +54,8 @@ Image decode_image(const std::string& bytes, const std::string& name, int channe
 
 /// Writes a PNG atomically (temporary file beside it, fsync, rename): on failure the
 /// previous file is untouched and FileError names the path. Refuses an empty image or
-/// one whose pixel count does not match width x height x channels.
+/// one whose pixel count does not match width x height x channels. The file carries
+/// mien's output mark (output_mark.h).
 void save_png(const std::filesystem::path& path, const Image& image);
 
 /// Converts between channel counts (grey <-> RGB <-> RGBA; alpha 255 when added; colour
