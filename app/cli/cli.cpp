@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/args.h"
+#include "gui/app_options.h"
 #include "mien/error.h"
 #include "mien/paths.h"
 
@@ -44,7 +45,9 @@ void print_help() {
   for (const auto& c : kCommands) std::printf("  %-9s %s\n", c.name, c.summary);
   std::printf(
       "\nEvery command takes --help. Exit codes: 0 success, 1 bad input, 2 bad usage.\n"
-      "Bundled files live in the asset directory (override with MIEN_ASSETS).\n");
+      "Bundled files live in the asset directory (override with MIEN_ASSETS).\n"
+      "\nThe desktop app, mien [FILE...] [flags]:\n%s",
+      gui::app_flags_help().c_str());
 }
 
 }  // namespace

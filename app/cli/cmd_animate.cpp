@@ -122,7 +122,8 @@ int cmd_animate(const Args& args) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%03zu.png", k);
     save_png(frame_dir / name, render_face(input.image, rig, face));
-    progress.step(k + 1, video ? std::string(name) : (frame_dir / name).string());
+    // A video's frames live in a temporary folder the user never sees: name the video.
+    progress.step(k + 1, video ? out.filename().string() + ", frame " + std::to_string(k + 1) : (frame_dir / name).string());
   }
   progress.finish();
   if (video) encode_video((frame_dir / "frame_%03d.png").string(), fps, out);
@@ -130,6 +131,10 @@ int cmd_animate(const Args& args) {
     std::fprintf(stderr, "mien animate: warning: %zu frame(s) have triangles that fold over (points pass each other)\n",
                  foldover_frames);
 
+  // The MP4 has even sides (video_encoder.h); the frames and the GIF the photo's own.
+  const bool even_sides = video && ext == ".mp4";
+  const int width = even_sides ? input.image.width / 2 * 2 : input.image.width;
+  const int height = even_sides ? input.image.height / 2 * 2 : input.image.height;
   if (p.has("json")) {
     Json keys = Json::array();
     for (const auto& e : keyframes) keys.push_back(emotion_json(e));
@@ -141,8 +146,8 @@ int cmd_animate(const Args& args) {
                     {"frames", emotions.size()},
                     {"fps", fps},
                     {"easing", std::string(easing_name(easing))},
-                    {"width", input.image.width},
-                    {"height", input.image.height},
+                    {"width", width},
+                    {"height", height},
                     {"face", input.files.image},
                     {"fcp", input.placed ? Json(placement_json(*input.placed)) : Json{{"source", "file"}, {"path", input.files.points}}},
                     {"model", model_path},
@@ -154,8 +159,8 @@ int cmd_animate(const Args& args) {
   char format[64];
   if (video) std::snprintf(format, sizeof format, "%s at %g fps", ext == ".gif" ? "GIF" : "H.264 MP4", fps);
   else std::snprintf(format, sizeof format, "PNG frames");
-  std::printf("wrote %s (%zu frames, %dx%d, %s easing, %s)\n", out.c_str(), emotions.size(), input.image.width,
-              input.image.height, std::string(easing_name(easing)).c_str(), format);
+  std::printf("wrote %s (%zu frames, %dx%d, %s easing, %s)\n", out.c_str(), emotions.size(), width, height,
+              std::string(easing_name(easing)).c_str(), format);
   return 0;
 }
 

@@ -16,7 +16,9 @@
 namespace mien::cli {
 
 std::string warp_option_help() {
-  return "triangles: the paper's 90-triangle warp; smooth: a thin-plate spline field on a dense mesh, no creases "
+  return "triangles: the paper's warp, one affine map per triangle of a Delaunay mesh over the FCPs, the derived "
+         "chin, cheek and nose points and the border (122 triangles on an FCP30 face); smooth: a thin-plate spline "
+         "field on a dense mesh, no creases "
          "(default: " + std::string(warp_mode_name(kDefaultWarpMode)) + ")";
 }
 

@@ -17,9 +17,10 @@ int parse_positive(const std::string& text, const std::string& flag) {
 
 }  // namespace
 
-std::string app_usage() {
-  return "usage: mien [FILE...] [flags]\n"
-         "  FILE                 a photo (.png/.jpg), an annotation (.json/.pts/.tem),\n"
+std::string app_usage() { return "usage: mien [FILE...] [flags]\n" + app_flags_help(); }
+
+std::string app_flags_help() {
+  return "  FILE                 a photo (.png/.jpg), an annotation (.json/.pts/.tem),\n"
          "                       a training set (.json) or a model (.json)\n"
          "  --window-size WxH    initial window size (default 1280x800)\n"
          "  --view NAME          start in annotate, train, mix or teach\n"

@@ -28,5 +28,7 @@ AppOptions parse_app_options(const std::vector<std::string>& args);
 
 /// The flags, one per line, for --help.
 std::string app_usage();
+/// The FILE and flag lines of app_usage, for `mien --help`.
+std::string app_flags_help();
 
 }  // namespace mien::gui

@@ -96,7 +96,9 @@ void encode_video(const std::string& frame_pattern, double fps, const fs::path& 
   if (ext != ".gif" && ext != ".mp4") throw UsageError(output.string() + ": expected a .gif or .mp4 file");
   // ffmpeg picks the container from the name, so the temporary keeps the extension.
   fs::path temporary = output;
-  temporary.replace_filename("." + output.stem().string() + ".tmp-" + std::to_string(::getpid()) + ext);
+  std::string hidden = output.stem().string();  // built in place: GCC 12 warns falsely on "." + string (-Wrestrict)
+  hidden.insert(0, 1, '.');
+  temporary.replace_filename(hidden + ".tmp-" + std::to_string(::getpid()) + ext);
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", fps);
   std::vector<std::string> argv = {ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", rate,
@@ -104,7 +106,9 @@ void encode_video(const std::string& frame_pattern, double fps, const fs::path& 
   if (ext == ".gif") {
     argv.insert(argv.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse", "-loop", "0"});
   } else {
-    argv.insert(argv.end(), {"-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+    // H.264's yuv420p wants even sides: an odd side loses its last row or column (a crop
+    // keeps every other pixel as rendered, where scaling to the even size would blur all).
+    argv.insert(argv.end(), {"-vf", "crop=trunc(iw/2)*2:trunc(ih/2)*2:0:0", "-c:v", "libx264", "-pix_fmt", "yuv420p",
                              "-movflags", "+faststart"});
   }
   argv.push_back(temporary.string());

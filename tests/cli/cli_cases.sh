@@ -26,6 +26,8 @@ contains() { grep -qiF -- "$1" <<<"$out" || fail "output lacks '$1':"$'\n'"$out"
 case "$case_name" in
 help)
   expect 0 "$MIEN" --help; contains "synth"; contains "warp"; contains "train"
+  contains "--window-size"; contains "--exec"  # the desktop app's own flags, too
+  expect 0 "$MIEN" synth --help; contains "122 triangles"
   expect 0 "$MIEN" --version; contains "mien "
   for c in synth warp train convert detect overlay eval sheet batch animate; do
     expect 0 "$MIEN" "$c" --help; contains "usage: mien $c"
@@ -391,11 +393,14 @@ animate)
   command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null || skip "ffmpeg absent: GIF and MP4 not tested"
   frames_of() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$1"; }
   expect 0 "$MIEN" animate --path 'neutral;happy=1;surprised=0.8' --frames 25 --fps 25 --easing ease-in-out -o "$work/a.mp4"
+  mp4_said=$out
   [ "$(frames_of "$work/a.mp4")" = 25 ] || fail "the MP4 has $(frames_of "$work/a.mp4") frames, not 25"
   # H.264 wants even sides: the bundled face's, rounded down to even.
   sides=$("$MIEN" synth -o "$work/n.png" --json 2>/dev/null | python3 -c 'import json,sys; d=json.load(sys.stdin); print(f"{d[\"width\"]//2*2},{d[\"height\"]//2*2}")')
   ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4" | grep -q "h264,$sides" \
     || fail "not a $sides H.264 stream: $(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/a.mp4")"
+  grep -qF "${sides/,/x}" <<<"$mp4_said" || fail "mien animate did not say the MP4's size ${sides/,/x}: $mp4_said"
+  grep -q "frame_0" <<<"$mp4_said" && fail "mien animate named temporary frame files for a video: $mp4_said"
   expect 0 "$MIEN" animate --from sad=1 --to happy=1 --frames 25 -o "$work/a.gif"
   [ "$(frames_of "$work/a.gif")" = 25 ] || fail "the GIF has $(frames_of "$work/a.gif") frames, not 25"
   ls -a "$work" | grep -q 'tmp' && fail "a temporary file was left: $(ls -a "$work")"
