@@ -199,6 +199,9 @@ class App {
   bool auto_place_when_loaded = false;
   /// Set when a close needs the "Unsaved changes" question; the chrome asks it.
   bool unsaved_prompt = false;
+  /// Set when Auto-place would replace points already placed: the chrome asks first
+  /// ("Replace" runs auto_place_in_background, "Keep mine" drops it).
+  bool auto_place_prompt = false;
   /// Where this frame's time went (ms), for the frame log's phase columns: the window
   /// loop and the panels add to it (PhaseTimer, frame_log.h); end_frame logs and clears
   /// it. render and swap come after end_frame, so the loop hands them to the next frame.

@@ -105,7 +105,13 @@ void App::register_commands() {
   }, [this] { return !state.edit.points.empty(); });
   // The paper's future work: dlib places all 30 points; the user then corrects them.
   // Runs as a background job (app_jobs.cpp): a large photo takes seconds; the result is one undo step.
-  add("edit.auto-place", "Auto-place all points (dlib)", {ctrl(GLFW_KEY_D)}, [this](const std::string&) {
+  // Over placed points it asks first (a walk-through lost a corrected face to Ctrl+D
+  // unawares); "edit.auto-place replace" (scripts) replaces without asking.
+  add("edit.auto-place", "Auto-place all points (dlib)", {ctrl(GLFW_KEY_D)}, [this](const std::string& arg) {
+    if (arg != "replace" && !state.edit.points.empty()) {
+      auto_place_prompt = true;
+      return;
+    }
     auto_place_in_background();
   }, [this] { return state.face.has_image() && detect::detection_available(); });
 

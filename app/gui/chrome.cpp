@@ -225,6 +225,28 @@ void draw_modals(App& app) {
     ImGui::EndPopup();
   }
 
+  if (app.auto_place_prompt) {
+    ImGui::OpenPopup("Replace the placed points?");
+    app.auto_place_prompt = false;
+  }
+  if (ImGui::BeginPopupModal("Replace the placed points?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Auto-place (dlib) puts all %d points anew on %s,\nreplacing the %zu placed now. Ctrl+Z brings them back.",
+                static_cast<int>(state.schema->size()), state.face.image_path.filename().string().c_str(),
+                state.edit.points.size());
+    const bool replace = ImGui::Button("Replace (Enter)") || ImGui::IsKeyPressed(GLFW_KEY_ENTER);
+    app.layout.item("modal.auto-place-replace");
+    if (replace) {
+      ImGui::CloseCurrentPopup();
+      app.commands.run("edit.auto-place", "replace");
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Keep mine (Esc)") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+      state.messages.info("auto-place cancelled: the placed points are kept");
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
   if (app.unsaved_prompt) {
     ImGui::OpenPopup("Unsaved changes");
     app.unsaved_prompt = false;

@@ -191,7 +191,7 @@ TEST_CASE("App: Ctrl+S saves what the current view edits and nothing else") {
   CHECK(app.state.face_dirty());
 }
 
-TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
+TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and, after asking, over 30/30") {
   if (!detect::detection_available()) {
     MESSAGE("SKIPPED: built without dlib");
     return;
@@ -210,8 +210,16 @@ TEST_CASE("App: Ctrl+D auto-places all points, over 0/30 and over 30/30") {
   const Shape bundled = read_annotation(asset_path(kDefaultFacePoints)).points;
   for (std::size_t i = 0; i < 30; ++i) CHECK(glm::length(first[i] - bundled[i]) < 3.0);  // dlib's, eye-checked
   app.state.edit.points[5] += Vec2(20, 0);
+  const Shape corrected = app.state.edit.points;
+  // Over placed points Ctrl+D asks first (the chrome's "Replace the placed points?"):
+  // nothing runs, nothing changes until the user says Replace.
   app.on_key(GLFW_KEY_D, kModControl);
   app.dispatch_keys(false, false);
+  CHECK(app.auto_place_prompt);
+  CHECK_FALSE(app.job.running());
+  CHECK(app.state.edit.points == corrected);
+  app.auto_place_prompt = false;
+  REQUIRE(app.commands.run("edit.auto-place", "replace"));  // what the modal's Replace runs
   REQUIRE(app.job.wait());
   CHECK(app.state.edit.points == first);
   CHECK(app.state.undo.undo_label() == "auto-place points");

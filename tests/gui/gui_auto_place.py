@@ -6,7 +6,8 @@
    annotation must hold 30 points within 3 px of the bundled (dlib-made, eye-checked) one.
 2. The same photo again, as a user: Ctrl+D with the cursor over the photo (0/30 points)
    places all 30; one is dragged 25 px away; Ctrl+D with the cursor over the side
-   panel (30/30) places them again, so the dragged point is back; Ctrl+S saves. The
+   panel (30/30) asks before replacing them; Replace places them again, so the dragged
+   point is back; Ctrl+S saves. The
    saved points equal the first run's (the detector is deterministic) to 0.01 px.
 Skipped when the app was built without dlib. The harness is guilib.py.
 """
@@ -65,6 +66,11 @@ def inner(mien, assets):
         x, y, w, h = layout["items"]["annotate.save"]  # a button of the side panel
         app.move(x + w / 2, y - 30)
         app.key("ctrl+d")
+        # Over placed points it asks first; nothing changes until Replace.
+        layout = app.wait("the question before replacing", lambda l: "modal.auto-place-replace" in l["items"])
+        if layout["texts"]["undo"] != "move point 5":
+            fail("Ctrl+D over placed points changed them before asking: undo '%s'" % layout["texts"]["undo"])
+        app.click_item("modal.auto-place-replace", layout)
         app.wait("Ctrl+D again", lambda l: l["texts"]["undo"] == "auto-place points", timeout=60)
         app.key("ctrl+s")
         app.wait("the save", lambda l: "*" not in l["texts"]["title"] and os.path.exists(saved))
