@@ -10,6 +10,8 @@
 #include "mien/model_reach.h"
 #include "gl/overlay_renderer.h"
 #include "gui/app.h"
+#include "gui/documents.h"
+#include "gui/neutral_caption.h"
 #include "gui/point_labels.h"
 #include "gui/presets.h"
 
@@ -39,7 +41,6 @@ void MixPanel::draw_side(App& app) {
   }
   ImGui::Spacing();
   draw_emotion_sliders(app, "mix.slider.");
-  draw_inert_emotions_note(app);
   if (ImGui::Button("Neutral")) app.commands.run("mix.reset");
   app.layout.item("mix.reset");
   ImGui::SameLine();
@@ -103,6 +104,9 @@ void MixPanel::draw_side(App& app) {
                             "(Debian: apt install ffmpeg).");
   }
   ImGui::Separator();
+  // Below everything, so that a model's note never moves the buttons above (the inert
+  // sliders' own names are greyed where they are).
+  draw_inert_emotions_note(app);
   if (!app.live.problem().empty()) ImGui::TextWrapped("Cannot synthesize: %s", app.live.problem().c_str());
   else if (!app.live.foldovers().empty())
     ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%zu fold-over triangle(s) (shown red)", app.live.foldovers().size());
@@ -149,7 +153,12 @@ void MixPanel::draw_main(App& app, ImVec2 size) {
   bool neutral_hovered = false, synth_hovered = false;
   if (show_neutral) {
     ImGui::BeginGroup();
-    ImGui::TextUnformatted("neutral");
+    const FaceDocument& photo = s.mix_face();
+    const bool known_neutral = &photo == &s.subject_neutral || is_bundled(photo.image_path);
+    const NeutralCaption caption = neutral_caption(photo.image_path, known_neutral);
+    if (caption.warning) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", caption.text.c_str());
+    else ImGui::TextUnformatted(caption.text.c_str());
+    app.layout.text("mix.neutral_caption", caption.text);
     neutral_hovered = neutral.place("##neutral", panel_size, w, h);
     neutral.view.navigate(neutral_hovered);
     app.layout.view("neutral", neutral.view);
@@ -243,14 +252,20 @@ void draw_inert_emotions_note(App& app) {
 
 void draw_emotion_sliders(App& app, const std::string& layout_prefix) {
   auto& s = app.state;
+  // Emotions the model was not trained on are greyed where they are (the note saying why
+  // is at the foot of the panel, where it moves nothing).
+  const std::vector<std::size_t> inert = s.model.model ? inert_emotions(*s.model.model) : std::vector<std::size_t>{};
   for (std::size_t i = 0; i < kEmotionCount; ++i) {
     const std::string name(kEmotionNames[i]);
+    const bool untrained = std::find(inert.begin(), inert.end(), i) != inert.end();
+    if (untrained) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     // Dragged and typed (Ctrl+click) values alike stay in the one range every front end offers.
     const double lo = kEmotionRange.min, hi = kEmotionRange.max;
     const double before = s.edit.mix[i];
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80);
     ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &s.edit.mix[i], &lo, &hi, "%.2f",
                         ImGuiSliderFlags_AlwaysClamp);
+    if (untrained) ImGui::PopStyleColor();
     // A typed value outside the range is clamped when entered: say so while typing,
     // so that a 2 that comes back as 1 is no surprise.
     if (ImGui::IsItemActive() && ImGui::GetIO().WantTextInput)

@@ -1,25 +1,72 @@
 // The Teach view's paragraphs: one per step, written for the model actually loaded
 // (its kind, its centres, its sigma, its conditioning), so the words on the slide
 // never describe a different network than the figure under them.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "gui/teach_charts.h"
 #include "gui/teach_view.h"
 #include "mien/model_additive.h"
 #include "mien/model_rbf.h"
+#include "mien/types.h"
 
 namespace mien::gui {
 namespace {
 
 using teach::format;
 
+/// "1 to 0.6" / "1": the degrees one emotion's centres sit at (descending).
+std::string degree_span(std::vector<double> degrees) {
+  std::sort(degrees.begin(), degrees.end(), std::greater<>());
+  if (degrees.size() == 1) return format("%g", degrees.front());
+  return format("%g to %g", degrees.front(), degrees.back());
+}
+
+/// What the loaded network's centres are, read from the centres themselves: a network
+/// trained on happy alone is not described as covering every emotion.
+std::string centre_coverage(const Eigen::MatrixXd& centres) {
+  std::array<std::vector<double>, kEmotionCount> degrees;
+  int mixed = 0;
+  for (Eigen::Index j = 0; j < centres.rows(); ++j) {
+    int nonzero = 0;
+    Eigen::Index which = 0;
+    for (Eigen::Index e = 0; e < centres.cols() && e < static_cast<Eigen::Index>(kEmotionCount); ++e)
+      if (centres(j, e) != 0.0) ++nonzero, which = e;
+    if (nonzero == 1) degrees[static_cast<std::size_t>(which)].push_back(centres(j, which));
+    else if (nonzero > 1) ++mixed;
+  }
+  std::string trained, missing;
+  bool all_same = true;
+  for (std::size_t e = 0; e < kEmotionCount; ++e) {
+    std::sort(degrees[e].begin(), degrees[e].end());
+    all_same = all_same && degrees[e] == degrees[0];
+    if (degrees[e].empty()) {
+      missing += (missing.empty() ? "" : ", ") + std::string(kEmotionNames[e]);
+      continue;
+    }
+    trained += (trained.empty() ? "" : "; ") + std::string(kEmotionNames[e]) +
+               (degrees[e].size() == 1 ? " at " : " at degrees ") + degree_span(degrees[e]);
+  }
+  std::string out;
+  if (all_same && !degrees[0].empty())
+    out = (degrees[0].size() == 1 ? "every emotion at " : "every emotion at degrees ") + degree_span(degrees[0]);
+  else out = trained.empty() ? "no single emotion" : trained;
+  if (mixed > 0) out += format(", and %d mixture%s", mixed, mixed == 1 ? "" : "s");
+  if (!missing.empty()) out += "; not trained on " + missing + " (those sliders move nothing)";
+  return out;
+}
+
 std::string model_sentence(const ExpressionModel* model) {
   if (!model) return "No model is loaded.";
   if (const auto* rbf = dynamic_cast<const RbfModel*>(model)) {
     const auto m = rbf->network().centre_count();
-    const std::string what = rbf->kind() == "rbn1" ? "RBN1, the paper's network for degrees: every emotion at degrees 1.0 to 0.6"
-                                                   : "RBN2, the paper's network for mixtures: each emotion once, at full strength";
+    const std::string what = std::string(rbf->kind() == "rbn1" ? "RBN1, the paper's network for degrees"
+                                                               : "RBN2, the paper's network for mixtures") +
+                             ", trained on " + centre_coverage(rbf->network().centres());
     return format("The loaded model is %s (%d centres, the neutral face included, sigma = %.3g).", what.c_str(),
                   static_cast<int>(m), rbf->sigma());
   }

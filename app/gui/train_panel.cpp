@@ -154,7 +154,9 @@ void TrainPanel::draw_side(App& app) {
   if (const auto& range = summary.distance_range)
     ImGui::TextWrapped("Paper: pick sigma between the min and max distance between inputs: %.3f .. %.3f", range->first,
                        range->second);
+  // One line for every kind, so that choosing one never moves the Train button.
   if (auto paper = paper_sigma(kind)) ImGui::TextDisabled("paper's value for %s: %.2f", kind.c_str(), *paper);
+  else ImGui::TextDisabled("%s: sigma only shapes its mixture correction", kind.c_str());
   // Photos with one label (three subjects' smiles, all happy=1): averaged into one
   // sample, or refused when unticked (an interpolating model has one output per input).
   ImGui::Checkbox("average photos with the same label", &average_duplicates);
