@@ -1,6 +1,8 @@
 // Expression models: the common part (synthesis, kinds, training dispatch). See model.h.
 #include "mien/model.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "mien/duplicate_samples.h"
@@ -45,6 +47,30 @@ std::string kind_list() {
   return s;
 }
 
+/// Automatic sigma leaves one training point out at a time, so it needs two or more
+/// besides the neutral the network adds. Refused here, in the user's own counts: five
+/// smiles all labelled happy=1 average into one point, and the leave-one-out search's
+/// own "needs at least 3 samples (got 2)" read as nonsense to a walk-through.
+void require_two_settings(const std::vector<TrainingSample>& given, const std::vector<TrainingSample>& samples,
+                          const std::string& kind, bool averaging) {
+  std::vector<EmotionVector> settings;
+  for (const TrainingSample& s : samples) {
+    const bool zero = std::all_of(s.emotion.begin(), s.emotion.end(), [](double v) { return v == 0.0; });
+    const bool rbn2_skips = kind == model_kind::rbn2 && std::count(s.emotion.begin(), s.emotion.end(), 1.0) != 1;
+    if (zero || rbn2_skips || std::find(settings.begin(), settings.end(), s.emotion) != settings.end()) continue;
+    settings.push_back(s.emotion);
+  }
+  if (settings.size() != 1) return;  // none: training names that problem itself
+  std::size_t at_it = 0;
+  for (const TrainingSample& s : given) at_it += s.emotion == settings[0];
+  if (at_it > 1 && !averaging) return;  // training refuses the duplicates first, and says how to average them
+  throw DataError("model training (" + kind + "): automatic sigma needs samples at 2 or more different emotion "
+                  "settings; " + std::to_string(at_it) + (at_it == 1 ? " usable sample, at " : " usable samples, all at ") +
+                  format_emotion(settings[0]) + (at_it > 1 ? " (averaged into 1)" : "") +
+                  ": label photos at other settings, or set sigma yourself (mien train --sigma, or untick the "
+                  "Train panel's automatic sigma)");
+}
+
 }  // namespace
 
 TrainResult train_model(const std::vector<TrainingSample>& given, const TrainOptions& options,
@@ -62,8 +88,10 @@ TrainResult train_model(const std::vector<TrainingSample>& given, const TrainOpt
     r.notes.insert(r.notes.begin(), averaged.begin(), averaged.end());
     return r;
   };
-  if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2)
+  if (options.kind == model_kind::rbn1 || options.kind == model_kind::rbn2) {
+    if (options.auto_sigma) require_two_settings(given, samples, options.kind, options.average_duplicates);
     return with_notes(RbfModel::train(samples, options, provenance));
+  }
   if (options.kind == model_kind::additive) {
     // The additive model has its own sigma rule (model_additive.h); LOO is RBF-only.
     RbfSolveOptions run;

@@ -346,6 +346,21 @@ TEST_CASE("model: training errors are DataErrors that name the samples") {
   bad_sigma.sigma = -1.0;
   CHECK_THROWS_AS(mien::train_model(degree_samples(), bad_sigma), DataError);
 
+  // Five smiles all labelled happy=1 average into one training point: automatic sigma
+  // cannot leave one out, and says so in the user's counts (not "got 2", the network's).
+  std::vector<TrainingSample> five_smiles;
+  for (int k = 0; k < 5; ++k)
+    five_smiles.push_back({single(0, 1.0), std::vector<double>(kOutputs, 0.01 * (k + 1)), "smile" + std::to_string(k)});
+  mien::TrainOptions automatic;
+  automatic.kind = "rbn1";
+  automatic.auto_sigma = true;
+  automatic.average_duplicates = true;
+  CHECK_THROWS_WITH_AS(mien::train_model(five_smiles, automatic),
+                       doctest::Contains("5 usable samples, all at happy=1 (averaged into 1)"), DataError);
+  automatic.auto_sigma = false;
+  automatic.sigma = 0.5;
+  CHECK_NOTHROW(mien::train_model(five_smiles, automatic));
+
   std::vector<TrainingSample> mixtures_only = {{EmotionVector{0.5, 0.5, 0, 0, 0, 0}, std::vector<double>(kOutputs, 0.1), "m"}};
   CHECK_THROWS_WITH_AS(train(mixtures_only, "rbn2"), doctest::Contains("no usable samples"), DataError);
 
