@@ -23,11 +23,11 @@ std::uint32_t png_crc(const std::string& bytes) {
   return crc ^ 0xffffffffu;
 }
 
-void append_be32(std::string& out, std::uint32_t v) {
+void append_chunk_field_u32(std::string& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
 }
 
-std::uint32_t read_be32(const std::string& s, std::size_t at) {
+std::uint32_t chunk_field_u32(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
   for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(s[at + k]);
   return v;
@@ -35,7 +35,7 @@ std::uint32_t read_be32(const std::string& s, std::size_t at) {
 
 bool starts_as_png(const std::string& bytes) {
   return bytes.size() >= kIhdrEnd && std::memcmp(bytes.data(), kPngSignature.data(), kPngSignature.size()) == 0 &&
-         bytes.compare(12, 4, "IHDR") == 0 && read_be32(bytes, 8) == 13;
+         bytes.compare(12, 4, "IHDR") == 0 && chunk_field_u32(bytes, 8) == 13;
 }
 
 std::string mark_chunk_data() {
@@ -51,9 +51,9 @@ std::string add_output_mark(std::string png) {
   if (!starts_as_png(png)) return png;
   const std::string typed = "tEXt" + mark_chunk_data();
   std::string chunk;
-  append_be32(chunk, static_cast<std::uint32_t>(typed.size() - 4));
+  append_chunk_field_u32(chunk, static_cast<std::uint32_t>(typed.size() - 4));
   chunk += typed;
-  append_be32(chunk, png_crc(typed));
+  append_chunk_field_u32(chunk, png_crc(typed));
   png.insert(kIhdrEnd, chunk);
   return png;
 }
@@ -68,7 +68,7 @@ bool is_mien_output(const std::filesystem::path& file) {
   // Walk the chunks up to the image data (metadata chunks come before IDAT).
   const std::string wanted = mark_chunk_data();
   for (std::size_t at = 8; at + 8 <= head.size();) {
-    const std::uint32_t length = read_be32(head, at);
+    const std::uint32_t length = chunk_field_u32(head, at);
     const std::string type = head.substr(at + 4, 4);
     if (type == "IDAT" || type == "IEND") return false;
     if (type == "tEXt" && length == wanted.size() && at + 8 + length <= head.size() &&
