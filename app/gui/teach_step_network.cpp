@@ -121,8 +121,12 @@ void TeachView::draw_network_rbf(const TeachInputs& in, ImVec2 min, ImVec2 size)
   for (int i = 0; i < 6; ++i) x(i) = in.emotion[static_cast<std::size_t>(i)];
 
   const float gap = 14;
-  const float top_h = size.y * 0.5f;
-  const float cw = (size.x - 2 * gap) / 3;
+  // Six charts in a small window (640x400: cells of about 110 x 90 px) overlap their own
+  // ticks and labels: the basis along the slider takes the whole figure instead.
+  const bool compact = size.y * 0.5f < 8 * lh + 20 || (size.x - 2 * gap) / 3 < 160;
+  figure_compact_ = compact;
+  const float top_h = compact ? size.y - lh - 6 : size.y * 0.5f;
+  const float cw = compact ? size.x : (size.x - 2 * gap) / 3;
   const float tick_w = ImGui::CalcTextSize("0.00").x + 6;
 
   // (a) the basis along slider a.
@@ -150,6 +154,10 @@ void TeachView::draw_network_rbf(const TeachInputs& in, ImVec2 min, ImVec2 size)
     const ImVec2 now = ax.at(x(sa), 0);
     draw->AddLine(ImVec2(now.x, ax.min.y), ImVec2(now.x, ax.max.y), IM_COL32(255, 255, 255, 160), 1.5f);
     draw->PopClipRect();
+  }
+  if (compact) {
+    draw->AddText(ImVec2(min.x, min.y + size.y - lh), kText, "A larger window shows five more charts.");
+    return;
   }
 
   // (b) sum of Gaussians over sliders a x b, centres marked.
@@ -355,7 +363,13 @@ void TeachView::draw_network_additive(const TeachInputs& in, ImVec2 min, ImVec2 
   const Schema& schema = *in.schema;
   const float lh = ImGui::GetTextLineHeight();
   const float gap = 16;
-  const float cw = (size.x - gap) / 2, ch = (size.y - gap) / 2;
+  // In a small window (640x400 gives cells of about 170 x 90 px) four charts leave no
+  // room for their ticks and legends, which then overlap: the degree curves, the step's
+  // point, take the whole figure, and a line says where the other three went.
+  const bool compact = (size.y - gap) / 2 < 8 * lh + 20 || (size.x - gap) / 2 < 180;
+  figure_compact_ = compact;
+  const float cw = compact ? size.x : (size.x - gap) / 2;
+  const float ch = compact ? size.y - lh - 6 : (size.y - gap) / 2;
   const float tick_w = ImGui::CalcTextSize("-0.00").x + 6;
   const std::size_t n = model.output_size();
   const auto rms = [](const std::vector<double>& v) {
@@ -397,6 +411,11 @@ void TeachView::draw_network_additive(const TeachInputs& in, ImVec2 min, ImVec2 
     }
     teach::tag(draw, ImVec2(ax.max.x - ImGui::CalcTextSize("dots: trained degrees").x - 12, ax.max.y - lh - 8), "dots: trained degrees",
                kText);
+  }
+  if (compact) {
+    draw->AddText(ImVec2(min.x, min.y + size.y - lh), kText,
+                  "A larger window shows three more charts.");
+    return;
   }
 
   // (b) one point's vertical move per emotion: signed, so up and down read as such.

@@ -284,6 +284,7 @@ void TeachView::draw_page(const TeachInputs& in, ImVec2 size, LayoutReport* layo
   if (layout) {
     for (const teach::LabelRecord& l : teach::label_log()) layout->label(l.text, l.text_size, l.box_min, l.box_size);
     layout->value("teach.step", settings.step);
+    layout->value("teach.compact", settings.step == 3 && figure_compact_ ? 1 : 0);
     layout->value("teach.triangle", shown_triangle_);
     layout->value("teach.picked", settings.picked_triangle >= 0 ? 1 : 0);
     layout->value("teach.labels", static_cast<double>(teach::label_log().size()));

@@ -165,6 +165,8 @@ class TeachView {
   std::map<std::string, std::unique_ptr<ExpressionModel>> bundled_;
   std::map<std::string, std::string> bundled_errors_;
   int shown_triangle_ = -1;
+  /// Step 3 drew one chart instead of its grid: the window is too small (teach_step_network.cpp).
+  bool figure_compact_ = false;
   std::string error_;
 };
 

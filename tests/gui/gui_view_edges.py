@@ -177,6 +177,9 @@ def small_teach(mien, assets, work):
                 else ""))
             if figure[3] < 0.5 * page[3]:
                 fail("at 640x400 Teach step %d leaves its figure %.0f of the page's %.0f px" % (step, figure[3], page[3]))
+            # Step 3's grid of charts would overlap its own ticks and legends here: one chart instead.
+            if step == 3 and layout["values"].get("teach.compact") != 1:
+                fail("at 640x400 Teach step 3 draws its whole grid of charts (teach.compact %s)" % layout["values"].get("teach.compact"))
         app.quit("ctrl+q")
 
 
