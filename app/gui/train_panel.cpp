@@ -110,7 +110,16 @@ void TrainPanel::draw_side(App& app) {
     return;
   }
   const TrainingSet& set = s.edit.training;
-  ImGui::TextWrapped("%s", set.description.empty() ? "(no description)" : set.description.c_str());
+  // A long description (the bundled set's is 14 lines at 640x400) would push the model's
+  // controls below the window: at most four lines here, the rest scrolls in its box.
+  const char* description = set.description.empty() ? "(no description)" : set.description.c_str();
+  const float wrap = ImGui::GetContentRegionAvail().x;
+  const float lines_h = ImGui::CalcTextSize(description, nullptr, false, wrap - ImGui::GetStyle().ScrollbarSize).y;
+  const float box_h = std::min(lines_h, 4 * ImGui::GetTextLineHeightWithSpacing()) + 2;
+  ImGui::BeginChild("train.description", ImVec2(0, box_h), false);
+  ImGui::TextWrapped("%s", description);
+  ImGui::EndChild();
+  app.layout.item("train.description");
   ImGui::TextDisabled("%s%s", s.training_doc.path.empty() ? "(not saved yet)" : s.training_doc.path.filename().string().c_str(),
                       s.training_dirty() ? "  *unsaved*" : "");
   std::size_t photos = 0;
