@@ -70,7 +70,7 @@ def inner(mien, assets):
         layout = app.wait("the question before replacing", lambda l: "modal.auto-place-replace" in l["items"])
         if layout["texts"]["undo"] != "move point 5":
             fail("Ctrl+D over placed points changed them before asking: undo '%s'" % layout["texts"]["undo"])
-        app.click_item("modal.auto-place-replace", layout)
+        app.click_item("modal.auto-place-replace")  # once the modal has stopped moving (it centres itself)
         app.wait("Ctrl+D again", lambda l: l["texts"]["undo"] == "auto-place points", timeout=60)
         app.key("ctrl+s")
         app.wait("the save", lambda l: "*" not in l["texts"]["title"] and os.path.exists(saved))
