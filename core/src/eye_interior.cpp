@@ -5,6 +5,7 @@
 
 #include "mien/face_frame.h"
 #include "mien/schema.h"
+#include "bilinear_sample.h"
 #include "smoothstep.h"
 
 namespace mien {
@@ -13,6 +14,7 @@ namespace {
 // Helpers here are named for this file: a unity build puts mouth_interior.cpp's
 // sample/luma/mix in the same scope.
 using EyeRgb = std::array<double, 3>;
+using detail::sample_rgb;
 
 // --- Proportions, in base units (inner eye corner to inner eye corner) unless said.
 // Chosen by eye on London faces (base about 62 px) and the bundled faces.
@@ -47,20 +49,6 @@ EyeRgb eye_mix(const EyeRgb& a, const EyeRgb& b, double t) {
   return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
 }
 
-/// Bilinear sample between texel centres, clamped at the border, as RGB.
-EyeRgb eye_sample(const Image& image, Vec2 p) {
-  const double fx = std::clamp(p.x - 0.5, 0.0, image.width - 1.0), fy = std::clamp(p.y - 0.5, 0.0, image.height - 1.0);
-  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
-  const double ax = fx - x0, ay = fy - y0;
-  EyeRgb out{};
-  const int colours = image.channels >= 3 ? 3 : 1;
-  for (int c = 0; c < colours; ++c)
-    out[static_cast<std::size_t>(c)] = (image.at(x0, y0, c) * (1 - ax) + image.at(x1, y0, c) * ax) * (1 - ay) +
-                                       (image.at(x0, y1, c) * (1 - ax) + image.at(x1, y1, c) * ax) * ay;
-  if (colours == 1) out[1] = out[2] = out[0];
-  return out;
-}
 
 /// A lid as the FCPs give it: through both corners (v = 0 at u = 0 and 1) and the lid
 /// point (peak_u, peak_v), peak_v * (1 - |t|^power) on each side of it (t: 0 at the lid
@@ -116,8 +104,8 @@ void fit_upper_lid(const Image& photo, EyeLidFrame& f, double base) {
     const double u = k / 10.0, c = f.upper(u);
     const auto row_luma = [&](double v) {
       const double du = 1.0 / f.length;
-      return (eye_luma(eye_sample(photo, f.at(u - du, v))) + eye_luma(eye_sample(photo, f.at(u, v))) +
-              eye_luma(eye_sample(photo, f.at(u + du, v)))) / 3.0;
+      return (eye_luma(sample_rgb(photo, f.at(u - du, v))) + eye_luma(sample_rgb(photo, f.at(u, v))) +
+              eye_luma(sample_rgb(photo, f.at(u + du, v)))) / 3.0;
     };
     double darkest = 1e9, at = c;
     for (double v = c - 0.08 * base; v <= c + 0.04 * base; v += 0.5) {
@@ -216,7 +204,7 @@ std::array<EyeRgb, kScleraBins> sclera_profile(const Image& photo, const EyeLidF
       const double a = rest.upper(q.x), b = rest.lower(q.x), open = b - a;
       if (open < 1.5 || q.y < a + 0.25 * open || q.y > b - 0.2 * open) continue;
       if (glm::distance(p, iris.centre) < 1.15 * iris.radius + 1.0) continue;  // clear of the limbus
-      bins[static_cast<std::size_t>(std::min(kScleraBins - 1, int(q.x * kScleraBins)))].push_back(eye_sample(photo, p));
+      bins[static_cast<std::size_t>(std::min(kScleraBins - 1, int(q.x * kScleraBins)))].push_back(sample_rgb(photo, p));
     }
   std::array<EyeRgb, kScleraBins> colour{};
   std::array<bool, kScleraBins> valid{};
@@ -280,10 +268,10 @@ EyeRgb hidden_iris(const Image& photo, const EyeLidFrame& rest, Vec2 centre, dou
     const double ky = dy * (1.0 - k / 32.0);
     const double kx = side * std::sqrt(std::max(0.0, radius * radius - ky * ky));
     const double cu = centre.x + kx / std::max(rest.length, 1e-9), cv = centre.y + ky;
-    if (visible(cu, cv)) return eye_sample(photo, rest.at(cu, cv));
+    if (visible(cu, cv)) return sample_rgb(photo, rest.at(cu, cv));
   }
   const double lo = rest.upper(u) + upper_margin, hi = rest.lower(u) - lower_margin;
-  return eye_sample(photo, rest.at(u, lo < hi ? std::clamp(2.0 * centre.y - v, lo, hi) : 0.5 * (lo + hi)));
+  return sample_rgb(photo, rest.at(u, lo < hi ? std::clamp(2.0 * centre.y - v, lo, hi) : 0.5 * (lo + hi)));
 }
 
 std::uint8_t eye_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))); }
@@ -300,7 +288,7 @@ IrisEstimate find_iris(const Image& photo, const Shape& neutral, int eye) {
     const double a = f.upper(u), b = f.lower(u), open = b - a;
     const int n = std::max(3, static_cast<int>((to - from) * open / 0.5));
     double sum = 0;
-    for (int k = 0; k < n; ++k) sum += eye_luma(eye_sample(photo, f.at(u, a + open * (from + (to - from) * (k + 0.5) / n))));
+    for (int k = 0; k < n; ++k) sum += eye_luma(sample_rgb(photo, f.at(u, a + open * (from + (to - from) * (k + 0.5) / n))));
     return sum / n;
   };
   // The mean luma of each column across the middle of the opening, 0.1 to 0.9 along.
@@ -362,7 +350,7 @@ IrisEstimate find_iris(const Image& photo, const Shape& neutral, int eye) {
   const double top = f.upper(uc), bottom = f.lower(uc), open = bottom - top;
   double edge = bottom;
   for (double v = top + 0.5 * open; v < bottom; v += 0.5)
-    if (eye_luma(eye_sample(photo, f.at(uc, v))) > threshold) {
+    if (eye_luma(sample_rgb(photo, f.at(uc, v))) > threshold) {
       edge = v;
       break;
     }
@@ -460,7 +448,7 @@ ImageLayer draw_eye_interior(const Image& photo, const FaceRig& rig, const Synth
         const double fill = std::max(
             1.0 - detail::smoothstep(ru + (kNeutralLidBand - kFillBlend) * base, ru + (kNeutralLidBand + kFillBlend) * base, vr),
             detail::smoothstep(rl + 0.5, rl + 1.5, vr));
-        EyeRgb colour = eye_sample(photo, source);
+        EyeRgb colour = sample_rgb(photo, source);
         if (fill > 0.0) {
           // Uncovered eyeball: the iris's circle continued, its rings from the part the
           // photo shows (hidden_iris); sclera around it.

@@ -6,6 +6,7 @@
 
 #include "mien/face_frame.h"
 #include "mien/schema.h"
+#include "bilinear_sample.h"
 #include "smoothstep.h"
 
 namespace mien::detail {
@@ -46,19 +47,6 @@ struct EyeFrame {
   Vec2 local(Vec2 p) const { return {glm::dot(p - origin, along) / std::max(length, 1e-9), glm::dot(p - origin, down)}; }
 };
 
-std::array<double, 3> sample(const Image& image, Vec2 p) {
-  const double fx = std::clamp(p.x - 0.5, 0.0, image.width - 1.0), fy = std::clamp(p.y - 0.5, 0.0, image.height - 1.0);
-  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
-  const double ax = fx - x0, ay = fy - y0;
-  std::array<double, 3> out{};
-  const int colours = image.channels >= 3 ? 3 : 1;
-  for (int c = 0; c < colours; ++c)
-    out[static_cast<std::size_t>(c)] = (image.at(x0, y0, c) * (1 - ax) + image.at(x1, y0, c) * ax) * (1 - ay) +
-                                       (image.at(x0, y1, c) * (1 - ax) + image.at(x1, y1, c) * ax) * ay;
-  if (colours == 1) out[1] = out[2] = out[0];
-  return out;
-}
 
 }  // namespace
 
@@ -110,7 +98,7 @@ ImageLayer draw_lid_raise(const Image& photo, const FaceRig& rig, const Synthesi
         const Vec2 src = rest.at(u, rest.lower(u) + from_lid);
         const double alpha = std::clamp(v - edge + 0.5, 0.0, 1.0) * (1 - smoothstep(lid + 0.5 * band, lid + band, v));
         if (alpha <= 0) continue;
-        const std::array<double, 3> c = sample(photo, src);
+        const std::array<double, 3> c = sample_rgb(photo, src);
         std::uint8_t* out = layer.rgba.row(y - top) + 4 * (x - left);
         const double a = std::max(alpha, out[3] / 255.0);
         for (int k = 0; k < 3; ++k)

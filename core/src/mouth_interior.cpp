@@ -7,6 +7,7 @@
 #include "mien/schema.h"
 #include "mien/assert.h"
 #include "mien/smooth_warp.h"
+#include "bilinear_sample.h"
 #include "smoothstep.h"
 
 namespace mien {
@@ -46,6 +47,7 @@ constexpr std::array<double, 6> kUpperTeethArc = {0.0, 8.5, 15.0, 22.5, 29.5, 36
 constexpr std::array<double, 6> kLowerTeethArc = {0.0, 5.4, 11.3, 18.3, 25.3, 32.3};
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+using detail::sample_rgb;
 using detail::smoothstep;
 double luma(const Rgb& c) { return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]; }
 Rgb scale(const Rgb& c, double k) { return {c[0] * k, c[1] * k, c[2] * k}; }
@@ -73,23 +75,6 @@ const LipPoints& lip_points() {
   return p;
 }
 
-/// Bilinear sample between texel centres, clamped at the border, as RGB.
-Rgb sample(const Image& image, Vec2 p) {
-  const double fx = std::clamp(p.x - 0.5, 0.0, image.width - 1.0);
-  const double fy = std::clamp(p.y - 0.5, 0.0, image.height - 1.0);
-  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
-  const double ax = fx - x0, ay = fy - y0;
-  Rgb out{};
-  const int colour = image.channels >= 3 ? 3 : 1;
-  for (int c = 0; c < colour; ++c) {
-    const double top = image.at(x0, y0, c) * (1 - ax) + image.at(x1, y0, c) * ax;
-    const double bottom = image.at(x0, y1, c) * (1 - ax) + image.at(x1, y1, c) * ax;
-    out[static_cast<std::size_t>(c)] = top * (1 - ay) + bottom * ay;
-  }
-  if (colour == 1) out[1] = out[2] = out[0];
-  return out;
-}
 
 Rgb texel(const Image& image, int x, int y) {
   if (image.channels >= 3) return {double(image.at(x, y, 0)), double(image.at(x, y, 1)), double(image.at(x, y, 2))};
@@ -486,7 +471,7 @@ ImageLayer draw_mouth_interior(const Image& photo, const FaceRig& rig, const Sha
           const std::size_t j = index(r.x, rest_samples);
           const double inside = std::min(r.y - rest_top.t[j] + 1.0, rest_bottom.t[j] - 0.5 - r.y);
           const double weight = clamp01(inside + 0.5);
-          if (weight > 0.0) colour = mix(colour, sample(photo, source), weight);
+          if (weight > 0.0) colour = mix(colour, sample_rgb(photo, source), weight);
         }
       }
       if (tones.grey) colour[0] = colour[1] = colour[2] = luma(colour);

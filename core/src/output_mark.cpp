@@ -12,16 +12,6 @@ constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r
 constexpr std::size_t kIhdrEnd = 8 + 4 + 4 + 13 + 4;  // signature, then IHDR's length, type, data, CRC
 constexpr std::size_t kScanBytes = 4096;
 
-// PNG's CRC-32 (ISO 3309, the one zlib computes), over a chunk's type and data. Written
-// here because the few bytes of one chunk do not justify linking zlib into core directly.
-std::uint32_t png_crc(const std::string& bytes) {
-  std::uint32_t crc = 0xffffffffu;
-  for (unsigned char b : bytes) {
-    crc ^= b;
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return crc ^ 0xffffffffu;
-}
 
 void append_chunk_field_u32(std::string& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
@@ -47,13 +37,23 @@ std::string mark_chunk_data() {
 
 }  // namespace
 
+// Written here because the few bytes of one chunk do not justify linking zlib into core.
+std::uint32_t png_chunk_crc(const std::string& type_and_data) {
+  std::uint32_t crc = 0xffffffffu;
+  for (unsigned char b : type_and_data) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return crc ^ 0xffffffffu;
+}
+
 std::string add_output_mark(std::string png) {
   if (!starts_as_png(png)) return png;
   const std::string typed = "tEXt" + mark_chunk_data();
   std::string chunk;
   append_chunk_field_u32(chunk, static_cast<std::uint32_t>(typed.size() - 4));
   chunk += typed;
-  append_chunk_field_u32(chunk, png_crc(typed));
+  append_chunk_field_u32(chunk, png_chunk_crc(typed));
   png.insert(kIhdrEnd, chunk);
   return png;
 }

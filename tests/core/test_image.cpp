@@ -8,6 +8,7 @@
 
 #include "mien/error.h"
 #include "mien/image.h"
+#include "mien/output_mark.h"
 #include "mien/paths.h"
 #include "test_common.h"
 
@@ -38,21 +39,13 @@ std::string jpeg_bytes(int w, int h) {
   return out;
 }
 
-std::uint32_t crc32(const std::string& bytes) {
-  std::uint32_t crc = 0xffffffffu;
-  for (unsigned char b : bytes) {
-    crc ^= b;
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return crc ^ 0xffffffffu;
-}
 
 std::string be32(std::uint32_t v) {
   return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
 }
 
 std::string png_chunk(const std::string& type, const std::string& data) {
-  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(mien::png_chunk_crc(type + data));
 }
 
 /// A well-formed PNG header (signature, IHDR with a valid CRC, RGB 8-bit) for a

@@ -30,6 +30,7 @@ TEST_CASE("output mark: save_png writes the tEXt chunk after IHDR, with PNG's CR
   // type and data: 0x0665ab47 (Python's zlib.crc32(b"tEXtSoftware\x00mien")).
   const std::string chunk("\x00\x00\x00\x0dtEXtSoftware\x00mien\x06\x65\xab\x47", 25);
   CHECK(bytes.compare(33, chunk.size(), chunk) == 0);
+  CHECK(mien::png_chunk_crc("IEND") == 0xae426082u);  // every PNG's last four bytes
   CHECK(mien::is_mien_output(dir / "marked.png"));
   const mien::Image back = mien::load_image(dir / "marked.png");  // libpng checks the chunk's CRC
   CHECK(back.pixels == picture.pixels);

@@ -8,6 +8,7 @@
 // The mark is a PNG tEXt chunk "Software" = "mien" right after IHDR (PNG 1.2, section
 // 4.2.3: a registered keyword, ignored by every viewer), so any tool can read it.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,9 @@ namespace mien {
 /// The tEXt chunk's keyword and text.
 inline constexpr const char* kOutputMarkKeyword = "Software";
 inline constexpr const char* kOutputMarkText = "mien";
+
+/// PNG's CRC-32 (ISO 3309, zlib's crc32) over a chunk's type and data.
+std::uint32_t png_chunk_crc(const std::string& type_and_data);
 
 /// `png` (a whole encoded PNG, IHDR first as the format requires) with the mark
 /// inserted after IHDR. Bytes that do not start with a PNG signature and an IHDR chunk
