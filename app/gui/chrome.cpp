@@ -233,14 +233,18 @@ void draw_modals(App& app) {
     ImGui::Text("Auto-place (dlib) puts all %d points anew on %s,\nreplacing the %zu placed now. Ctrl+Z brings them back.",
                 static_cast<int>(state.schema->size()), state.face.image_path.filename().string().c_str(),
                 state.edit.points.size());
-    const bool replace = ImGui::Button("Replace (Enter)") || ImGui::IsKeyPressed(GLFW_KEY_ENTER);
+    // The keys from the window's own events (see close_menu_on_escape): a fast Enter is not lost.
+    const auto pressed = [&app](int key) {
+      return std::any_of(app.key_events().begin(), app.key_events().end(), [key](const App::KeyEvent& k) { return k.key == key; });
+    };
+    const bool replace = ImGui::Button("Replace (Enter)") || pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER);
     app.layout.item("modal.auto-place-replace");
     if (replace) {
       ImGui::CloseCurrentPopup();
       app.commands.run("edit.auto-place", "replace");
     }
     ImGui::SameLine();
-    if (ImGui::Button("Keep mine (Esc)") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    if (ImGui::Button("Keep mine (Esc)") || pressed(GLFW_KEY_ESCAPE)) {
       state.messages.info("auto-place cancelled: the placed points are kept");
       ImGui::CloseCurrentPopup();
     }

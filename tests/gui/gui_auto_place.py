@@ -6,7 +6,7 @@
    annotation must hold 30 points within 3 px of the bundled (dlib-made, eye-checked) one.
 2. The same photo again, as a user: Ctrl+D with the cursor over the photo (0/30 points)
    places all 30; one is dragged 25 px away; Ctrl+D with the cursor over the side
-   panel (30/30) asks before replacing them; Replace places them again, so the dragged
+   panel (30/30) asks before replacing them; Enter (Replace) places them again, so the dragged
    point is back; Ctrl+S saves. The
    saved points equal the first run's (the detector is deterministic) to 0.01 px.
 Skipped when the app was built without dlib. The harness is guilib.py.
@@ -70,7 +70,9 @@ def inner(mien, assets):
         layout = app.wait("the question before replacing", lambda l: "modal.auto-place-replace" in l["items"])
         if layout["texts"]["undo"] != "move point 5":
             fail("Ctrl+D over placed points changed them before asking: undo '%s'" % layout["texts"]["undo"])
-        app.click_item("modal.auto-place-replace")  # once the modal has stopped moving (it centres itself)
+        # Enter answers Replace (from the window's key events: a click on a modal that is
+        # still centring itself, or a press and release inside one slow frame, can miss).
+        app.key("Return")
         app.wait("Ctrl+D again", lambda l: l["texts"]["undo"] == "auto-place points", timeout=60)
         app.key("ctrl+s")
         app.wait("the save", lambda l: "*" not in l["texts"]["title"] and os.path.exists(saved))
