@@ -305,7 +305,9 @@ TEST_CASE("eye interior: nothing is drawn for eyes that keep or narrow their ope
                                                         {"disgusted=1", emotion_of({{"disgusted", 1.0}})}};
   const std::vector<FacePair> pairs = set.pairs("dlib");
   REQUIRE(pairs.size() == 69);
-  for (const auto& [name, emotion] : cases) {
+  for (const auto& named_case : cases) {  // no structured binding: clang 14 cannot capture one (CAPTURE)
+    const char* name = named_case.first;
+    const EmotionVector& emotion = named_case.second;
     int empty = 0;
     for (const FacePair& pair : pairs) {
       const FaceRig rig = build_face_rig(pair.neutral->points, 675, 675);
