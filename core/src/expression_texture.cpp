@@ -183,13 +183,28 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
   forehead_lines(f, s, noise, line_scale, c);
 
   // Brows lowered over the eyes (AU4) shade the upper lids: the eyes look deep-set.
+  // Lowered further (f.deep_set), the brow's soft tissue, pushed down and forward over
+  // the orbit's rim, overhangs the lid, and under light from the front and above the
+  // lid's skin, the top of the eye itself (lashes, upper iris and sclera) and the hollow
+  // between the inner eye corner and the bridge of the nose fall into its shade: the
+  // dark, deep-set eyes of a frown. Measured (observer, 20 London subjects, angry = 1):
+  // the lids' shade alone left human's recogniser at 50% angry (mean p 0.44); with the
+  // eyes and the hollows 60% (0.49), face-api unchanged (65%, 0.66).
   if (f.brow_shadow > 0) {
     for (double side : sides) {
       const Vec2 inner = s[side < 0 ? kEyeLInner : kEyeRInner];
       const Vec2 top = s[side < 0 ? kEyeLTop : kEyeRTop];
       const Vec2 outer = s[side < 0 ? kEyeLOuter : kEyeROuter];
+      // The upper lid, deepest under the brow's head (AU4 lowers the inner end most).
       add(c, {inner + Vec2{side * 0.02, 0.11}, top + Vec2{0, 0.09}, outer + Vec2{side * 0.02, 0.09}}, {0.7, 1.0, 0.5},
-          -0.22 * f.brow_shadow, 0.08);
+          -(0.22 * f.brow_shadow + 0.38 * f.deep_set), 0.08);
+      if (f.deep_set <= 0) continue;
+      // The top of the eye, under the lid's edge.
+      add(c, {inner + Vec2{side * 0.05, 0.0}, top + Vec2{0, -0.03}, outer + Vec2{-side * 0.05, 0.0}}, {0.6, 1.0, 0.6},
+          -0.40 * f.deep_set, 0.05);
+      // The hollow beside the inner eye corner, toward the nose.
+      add(c, {inner + Vec2{-side * 0.06, 0.16}, inner + Vec2{-side * 0.06, -0.02}}, {1.0, 0.4}, -0.40 * f.deep_set,
+          0.06);
     }
   }
 
@@ -206,6 +221,15 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
           -0.22 * f.nose, 0.032);
     }
     add(c, {{mx, 0.86}, {mx, 0.56}}, {1.0, 0.0}, 0.06 * f.nose, 0.07);
+    // The nose's wings drawn up (AU9/10): the groove where each wing meets the cheek
+    // deepens around the wing's outer edge. Placed at the London mean wing (about
+    // (+-0.44, -0.1)), lifted as the derived nose points lift with the upper lip.
+    for (double side : sides) {
+      const double lift = 0.12 * f.nose;
+      add(c, {{mx + side * 0.34, 0.10 + lift}, {mx + side * 0.47, 0.02 + lift}, {mx + side * 0.51, -0.10 + lift},
+              {mx + side * 0.43, -0.22 + lift}},
+          {0.0, 0.8, 1.0, 0.3}, -0.40 * f.nose, 0.03);
+    }
   }
 
   // Nasolabial folds: from above the nose's wing, bowed out toward the cheek, to beside
@@ -225,7 +249,7 @@ std::vector<Crease> fold_creases(const FoldDepths& f, const Shape& s, FaceNoise&
       if (side < 0) std::reverse(fold.begin(), fold.end()), std::reverse(depth.begin(), depth.end());
       // Wide and soft rather than deep: a narrow dark crease read as drawn on (London
       // 026, 043).
-      add(c, fold, depth, (0.22 + 0.06 * f.nose) * f.nasolabial, 0.046, true);
+      add(c, fold, depth, (0.22 + 0.20 * f.nose) * f.nasolabial, 0.046, true);
     }
   }
 
@@ -349,6 +373,9 @@ FoldDepths measure_fold_depths(const Shape& neutral, const Shape& synthesized) {
   double brows_down = 0;
   for (int i : {1, 2, 3, 4, 5, 6, 7, 8}) brows_down -= dy(i) / 8;
   f.brow_shadow = ramp(brows_down, 0.03, 0.18);
+  // The overhang's deeper shade starts past the small lowering a smile shows (the
+  // London smiles' mean: 0.05 base), so a smile's eyes stay lit.
+  f.deep_set = ramp(brows_down, 0.055, 0.15);
   for (int i = kBrowLOuter; i <= kBrowROuter; ++i) f.forehead[static_cast<std::size_t>(i)] = ramp(dy(i), 0.03, 0.20);
   const double corner_up = 0.5 * (dy(kMouthL) + dy(kMouthR));
   const double corner_out = 0.5 * (-dx(kMouthL) + dx(kMouthR));

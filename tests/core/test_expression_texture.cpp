@@ -223,6 +223,86 @@ TEST_CASE("expression texture: the folds are where the Action Units put them") {
   CHECK(ink_in(sad, below_corners) > 5 * ink_in(happy, below_corners));
 }
 
+TEST_CASE("expression texture: lowered brows darken the eyes under them, raised lips deepen the nose's wings") {
+  const BundledFace face = bundled_face();
+  const auto model = load_model(asset_path(kDefaultModel));
+  const FaceRig rig = build_face_rig(face.points, face.photo.width, face.photo.height);
+  const FaceFrame frame = FaceFrame::of(rig.neutral);
+  const Shape n = frame.to_normalized(rig.neutral);
+  struct Box {
+    double x0, x1, y0, y1;  // the neutral face's normalized frame: eye line y = 1
+  };
+  // Each eye from corner to corner, from just under its upper lid's FCP to the lid's
+  // crease above it (under the brow), and the wings of the nose beside the nostrils.
+  const std::array<Box, 2> eyes = {Box{n[10].x, n[12].x, n[11].y - 0.06, n[11].y + 0.2},
+                                   Box{n[14].x, n[16].x, n[15].y - 0.06, n[15].y + 0.2}};
+  const std::array<Box, 2> wings = {Box{-0.62, -0.36, -0.25, 0.2}, Box{0.36, 0.62, -0.25, 0.2}};
+  FaceRig plain_rig = rig;
+  plain_rig.options.expression_texture = false;
+  const auto luma = [](const Image& im, int x, int y) {
+    return 0.299 * im.at(x, y, 0) + 0.587 * im.at(x, y, 1) + 0.114 * im.at(x, y, 2);
+  };
+  // Shadow ink (alpha of the darkening pixels) and the rendered luma with the texture
+  // over the luma without it, inside a box.
+  struct Inside {
+    double ink = 0, ratio = 1;
+  };
+  const auto inside = [&](const EmotionVector& emotion, const Box& b) {
+    const SynthesizedFace s = synthesize_face(rig, *model, emotion);
+    const ImageLayer layer = expression_texture_layer(face.photo, rig, s);
+    const Image with = render_face(face.photo, rig, s), without = render_face(face.photo, plain_rig, s);
+    Inside r;
+    double lit = 0, shaded = 0;
+    for (int y = 0; y < face.photo.height; ++y)
+      for (int x = 0; x < face.photo.width; ++x) {
+        const Vec2 p = frame.to_normalized(Vec2{x + 0.5, y + 0.5});
+        if (p.x < b.x0 || p.x > b.x1 || p.y < b.y0 || p.y > b.y1) continue;
+        lit += luma(without, x, y), shaded += luma(with, x, y);
+        const int lx = x - layer.x, ly = y - layer.y;
+        if (layer.empty() || lx < 0 || ly < 0 || lx >= layer.rgba.width || ly >= layer.rgba.height) continue;
+        if (layer.rgba.at(lx, ly, 0) == 255) continue;  // highlights
+        r.ink += layer.rgba.at(lx, ly, 3) / 255.0;
+      }
+    r.ratio = lit > 0 ? shaded / lit : 1.0;
+    return r;
+  };
+  constexpr std::size_t happy = 0, sad = 1, angry = 2, fear = 3, surprised = 4, disgusted = 5;
+  for (int side = 0; side < 2; ++side) {
+    CAPTURE(side);
+    const Box eye = eyes[static_cast<std::size_t>(side)], wing = wings[static_cast<std::size_t>(side)];
+    // Nothing at 0, more along the slider (6 at 0.6, 210 at 0.8 and 275 at 1 here: the
+    // ramps start past a small lowering and the degree curve is weak below 0.8).
+    double previous = -1;
+    for (double t : {0.0, 0.6, 0.8, 1.0}) {
+      CAPTURE(t);
+      const double ink = inside(single(angry, t), eye).ink;
+      if (t == 0.0) CHECK(ink == 0.0);
+      CHECK(ink > previous);
+      previous = ink;
+    }
+    // Angry at 1: the eye and the lid above it 22-24% darker on the rendered face (the
+    // photo's own tint; 15% allowed); disgust's brows come down about half as far.
+    const Inside a = inside(single(angry, 1.0), eye), d = inside(single(disgusted, 1.0), eye);
+    CHECK(a.ink > 200);
+    CHECK(a.ratio < 0.85);
+    CHECK(d.ink > 80);  // 138 here
+    CHECK(d.ratio < 0.95);
+    CHECK(d.ink < a.ink);
+    // A smile lowers the brows a little (the London smiles' mean, 0.05 base): its lids
+    // keep the old faint shade only (12 here); the raised brows of sad, fear and surprise none.
+    CHECK(inside(single(happy, 1.0), eye).ink < 0.1 * a.ink);
+    for (std::size_t e : {sad, fear, surprised}) CHECK(inside(single(e, 1.0), eye).ink == 0.0);
+    // The nose's wings: disgust's groove (56 here, 8% darker); the smile's and fear's
+    // nasolabial folds only brush the box (9 and 7), anger's none.
+    const Inside w = inside(single(disgusted, 1.0), wing);
+    CHECK(w.ink > 35);
+    CHECK(w.ratio < 0.96);
+    CHECK(inside(single(angry, 1.0), wing).ink == 0.0);
+    CHECK(inside(single(happy, 1.0), wing).ink < 0.25 * w.ink);
+    CHECK(inside(single(fear, 1.0), wing).ink < 0.25 * w.ink);
+  }
+}
+
 TEST_CASE("expression texture: without a photo a shadow multiplies (hue kept), a highlight lightens") {
   const BundledFace face = bundled_face();
   const auto model = load_model(asset_path(kDefaultModel));

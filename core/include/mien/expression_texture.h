@@ -17,6 +17,7 @@
 //  glabellar frown lines (AU4)               inner brows drawn together
 //  horizontal forehead lines (AU1+2)         brows raised, per line where they rise
 //  shadowed upper lids (AU4)                 brows lowered over the eyes
+//  deep-set eyes, shaded hollows (AU4)       brows lowered further
 //  nose-bridge wrinkles (AU9)                upper lip raised more than the corners
 //  nasolabial folds (AU9/10, AU12, AU20)     upper lip raised, corners up, out
 //  crow's feet, cheek raise (AU6)            mouth corners raised (a smile)
@@ -49,6 +50,8 @@ struct FoldDepths {
   /// point's raise: the middle only for sad's inner raise, the whole width for surprise.
   std::array<double, 10> forehead{};
   double brow_shadow = 0;   ///< AU4: brows lowered (their mean over points 1-8)
+  /// AU4: brows lowered past a smile's slight lowering: the overhang shades the eyes
+  double deep_set = 0;
   double nose = 0;          ///< AU9: upper lip raised beyond the corners' raise
   double nasolabial = 0;    ///< the largest of nose, smile and 0.6 x corners pulled out
   double smile = 0;         ///< AU6/12: mouth corners raised
@@ -63,7 +66,7 @@ struct FoldDepths {
   bool any() const {
     for (double f : forehead)
       if (f > 0) return true;
-    return frown > 0 || brow_shadow > 0 || eye_narrowing > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0 || stretch > 0;
+    return frown > 0 || brow_shadow > 0 || deep_set > 0 || eye_narrowing > 0 || nose > 0 || nasolabial > 0 || smile > 0 || lids > 0 || chin > 0 || corners_down > 0 || stretch > 0;
   }
 };
 
