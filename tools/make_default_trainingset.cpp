@@ -186,14 +186,18 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // round: surprise's jaw drops further (1.4 AU26: the lower lip 0.77 base, 25 mm, a
   // jaw opened about half as wide as it goes), now that the jaw limiter (jaw_limit.h)
   // keeps fear + surprised's summed jaw under a jaw's reach (fear without AU7 read better
-  // to both recognisers but fails the eye interior's test on London 143; README). Intensities
+  // to both recognisers but fails the eye interior's test on London 143; README). Sixth
+  // round: sad as a whole and fear's mouth (AU15, AU20) 1.3 times what they were: every
+  // limiter and plausibility test still passes, and both recognisers read both better
+  // (a downcast gaze in the eye layer, glabellar lines for AU1+4 and a deeper mentolabial
+  // crease were tried first and read worse; README). Intensities
   // were set with the observer at 1, both recognisers (docs/evaluation.md section 7),
   // and kept where the fold limiter leaves a typical face alone and the texture's ink
   // still grows along every slider (assets/training/README.md).
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 1.8}, {4, 0.7}, {15, 1.6}, {17, 1.0}, {41, 1.3}}},
+      {1, {{1, 2.34}, {4, 0.91}, {15, 2.08}, {17, 1.3}, {41, 1.69}}},
       {2, {{4, 1.2}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
-      {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.0}, {20, 1.6}, {26, 0.5}}},
+      {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.3}, {20, 2.08}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.4}}},
       {5, {{9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},
   };

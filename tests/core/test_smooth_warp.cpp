@@ -316,7 +316,10 @@ TEST_CASE("smooth warp: no gradient jump across the paper's triangle edges, wher
                               << "; dense mesh over 2 spacings " << drawn << ", at most " << excess
                               << " more than the field over the same distance");
     CHECK(crease > 0.3);          // the creases are there in the triangle warp (0.40-0.73 measured) ...
-    CHECK(field < 0.04);          // ... not in the field (0.013-0.028: its curvature times 1 px) ...
+    // ... not in the field: its jump over 1 px is its curvature times 1 px, which grows
+    // with the motion it carries (happy 0.029, surprised 0.033, fear 0.046 since fear's
+    // mouth stretches and turns down 0.57 base at 1: 18 times under the crease there) ...
+    CHECK(field < 0.05);
     CHECK(excess < 0.05);         // ... nor added by the dense mesh drawing it (0.009-0.031)
   }
 }
