@@ -170,7 +170,9 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // AU2: the arched, evenly raised brow is surprise's, and the observer read fear with
   // half of AU2 as surprise on 7 of 12 faces), over wide eyes, lips stretched and parted.
   // Angry and disgusted differ where Ekman & Friesen tell them apart: angry lowers the
-  // brows hard (0.40 base at the inner ends, 0.18 inward) and presses the lips thin against a raised
+  // brows hard (1.8 AU4: the model asks 0.58 base at the inner ends and 0.27 inward; the
+  // brow floor, brow_floor.h, brings them down onto the lids and no further, and the
+  // brow-gap limiter keeps them apart; sixth round, below) and presses the lips thin against a raised
   // chin under narrowed, tense eyes (AU7: the lower lids up, the upper lids a little down
   // under the lowered brows, held up by a slight glare, 0.3 AU5; a full glare, 0.6-0.7 AU5, read less angry to both recognisers)
   // (AU23 + AU17); disgusted raises the upper lip as a block (AU10: the Cupid's bow,
@@ -193,10 +195,12 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // crease were tried first and read worse; README). Intensities
   // were set with the observer at 1, both recognisers (docs/evaluation.md section 7),
   // and kept where the fold limiter leaves a typical face alone and the texture's ink
-  // still grows along every slider (assets/training/README.md).
+  // still grows along every slider (assets/training/README.md). Sixth round: angry's
+  // frown 1.2 -> 1.8 AU4, which the fold limiter had held on London 021 (the brows onto
+  // the lids) until the brow floor (brow_floor.h) stopped the brows above the lids.
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 2.34}, {4, 0.91}, {15, 2.08}, {17, 1.3}, {41, 1.69}}},
-      {2, {{4, 1.2}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
+      {2, {{4, 1.8}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
       {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.3}, {20, 2.08}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.4}}},
       {5, {{9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mien/brow_floor.h"
 #include "mien/brow_limit.h"
 #include "mien/error.h"
 #include "mien/expression_texture.h"
@@ -77,10 +78,11 @@ SynthesizedFace deform_face(const FaceRig& rig, const Shape& points) {
 SynthesizedFace synthesize_face(const FaceRig& rig, const ExpressionModel& model, const EmotionVector& emotion) {
   // A squint narrows the eye but never shuts it (lid_limit.h); mixed frowns draw the
   // brows together but never into one (brow_limit.h); mixed jaw drops open the mouth
-  // less than their sum, never past what a jaw opens (jaw_limit.h).
+  // less than their sum, never past what a jaw opens (jaw_limit.h); lowered brows come
+  // down onto the lids, never through them (brow_floor.h).
   const Shape& n = rig.neutral;
-  const Shape points =
-      limit_jaw_drop(n, limit_brow_gap(n, limit_lid_closure(n, model.synthesize(n, emotion))));
+  const Shape points = limit_jaw_drop(
+      n, limit_brow_gap(n, limit_brow_descent(n, limit_lid_closure(n, model.synthesize(n, emotion)))));
   // Lips that would pass through each other on this face are held where they touch.
   // The triangle mode keeps its own mesh (the FCPs and the derived points) from folding;
   // the smooth mode the paper's mesh over the FCPs (its dense mesh follows a smooth field).

@@ -121,15 +121,28 @@ TEST_CASE("brow limit: a single emotion is held only where it would pinch; every
   CHECK(smiles == 69);
 }
 
-TEST_CASE("brow limit: on the bundled default face every single emotion comes back bit for bit") {
-  // Its brows lie 0.73 base apart: angry alone leaves 50% of the gap, fear 48%.
+TEST_CASE("brow limit: on the bundled default face every single emotion but angry comes back bit for bit") {
+  // Its brows lie 0.73 base apart: fear alone leaves 48% of the gap. Angry's frown (1.8
+  // AU4 since the brow floor, brow_floor.h, keeps its lowered brows off the lids) pulls
+  // them in 0.27 base each and is held from about 0.8 on.
   const Annotation a = read_annotation(test::assets() / kDefaultFacePoints);
   const auto model = load_model(test::assets() / "models" / "additive.json");
+  const double gap = brow_gap(a.points, a.points);
+  int angry_held = 0;
   for (std::size_t e = 0; e < kEmotionCount; ++e)
     for (int k = 1; k <= 100; ++k) {
       const Shape raw = model->synthesize(a.points, named(kEmotionNames[e].data(), k / 100.0));
-      CHECK(limit_brow_gap(a.points, raw) == raw);
+      const Shape limited = limit_brow_gap(a.points, raw);
+      if (kEmotionNames[e] != "angry") {
+        CHECK(limited == raw);
+        continue;
+      }
+      angry_held += limited != raw;
+      CHECK(brow_gap(a.points, limited) >= kMinBrowGap * gap - 1e-9);
     }
+  MESSAGE("angry held on the bundled face at " << angry_held << " of 100 slider values");
+  CHECK(angry_held > 0);
+  CHECK(angry_held < 40);
 }
 
 TEST_CASE("brow limit: along a slider the gap shrinks, then holds; the bundled face through synthesize_face") {

@@ -270,16 +270,18 @@ TEST_CASE("expression texture: lowered brows darken the eyes under them, raised 
   for (int side = 0; side < 2; ++side) {
     CAPTURE(side);
     const Box eye = eyes[static_cast<std::size_t>(side)], wing = wings[static_cast<std::size_t>(side)];
-    // Nothing at 0, more along the slider (6 at 0.6, 210 at 0.8 and 275 at 1 here: the
-    // ramps start past a small lowering and the degree curve is weak below 0.8).
+    // Nothing at 0, more along the slider (6 at 0.6, 280 at 0.8 here: the ramps start past
+    // a small lowering and the degree curve is weak below 0.8); both ramps are full from
+    // about 0.8 on, where the shade only follows the eyes' own motion (1% less at 1).
     double previous = -1;
-    for (double t : {0.0, 0.6, 0.8, 1.0}) {
+    for (double t : {0.0, 0.6, 0.7, 0.8}) {
       CAPTURE(t);
       const double ink = inside(single(angry, t), eye).ink;
       if (t == 0.0) CHECK(ink == 0.0);
       CHECK(ink > previous);
       previous = ink;
     }
+    CHECK(inside(single(angry, 1.0), eye).ink > 0.97 * previous);
     // Angry at 1: the eye and the lid above it 22-24% darker on the rendered face (the
     // photo's own tint; 15% allowed); disgust's brows come down about half as far.
     const Inside a = inside(single(angry, 1.0), eye), d = inside(single(disgusted, 1.0), eye);

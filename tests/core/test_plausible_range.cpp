@@ -10,12 +10,15 @@
 #include <vector>
 
 #include "mien/annotation.h"
+#include "mien/brow_floor.h"
+#include "mien/brow_limit.h"
 #include "mien/emotion.h"
 #include "mien/face_frame.h"
 #include "mien/face_set.h"
 #include "mien/fold_limit.h"
 #include "mien/image.h"
 #include "mien/jaw_limit.h"
+#include "mien/lid_limit.h"
 #include "mien/model.h"
 #include "mien/synthesis.h"
 #include "test_common.h"
@@ -218,20 +221,26 @@ TEST_CASE("plausible range: the fold limiter holds thin lips where they touch, a
   const FaceRecord* thin = set.find("021", "neutral", "dlib");
   REQUIRE(thin);
   const FaceRig rig = build_face_rig(thin->points, 675, 675);
-  const Shape raw = model->synthesize(rig.neutral, angry);
-  CHECK_FALSE(deform_face(rig, raw).foldovers.empty());   // the model's shape folds
+  // What synthesize_face hands the fold limiter: the model's shape through the lid, brow
+  // floor, brow gap and jaw limiters (synthesis.cpp). The brow floor (brow_floor.h) keeps
+  // angry's frown off this face's lids, which the fold limiter held before it.
+  const auto before_folds = [&](const Shape& n) {
+    return limit_jaw_drop(n, limit_brow_gap(n, limit_brow_descent(n, limit_lid_closure(n, model->synthesize(n, angry)))));
+  };
+  const Shape raw = before_folds(rig.neutral);
+  CHECK_FALSE(deform_face(rig, raw).foldovers.empty());   // the limiters' shape folds
   CHECK_FALSE(keeps_triangles(rig.fcp_mesh, rig.neutral, raw));
   const Shape limited = limit_folds(rig.fcp_mesh, rig.neutral, raw);
   CHECK(keeps_triangles(rig.fcp_mesh, rig.neutral, limited));
   CHECK(deform_face(rig, limited).foldovers.empty());
-  // Only the mouth was held back; the brows and eyes move as the model says.
+  // Only the mouth was held back; the brows and eyes move as the limiters say.
   for (int i : Schema::fcp30().group("brows")) CHECK(limited[static_cast<std::size_t>(i)] == raw[static_cast<std::size_t>(i)]);
   for (int i : Schema::fcp30().group("eyes")) CHECK(limited[static_cast<std::size_t>(i)] == raw[static_cast<std::size_t>(i)]);
-  // A typical face (001, upper lip 0.17 base) is left exactly as the model says.
+  // A typical face (001, upper lip 0.17 base) is left exactly as the limiters say.
   const FaceRecord* typical = set.find("001", "neutral", "dlib");
   REQUIRE(typical);
   const FaceRig rig1 = build_face_rig(typical->points, 675, 675);
-  const Shape raw1 = model->synthesize(rig1.neutral, angry);
+  const Shape raw1 = before_folds(rig1.neutral);
   CHECK(limit_folds(rig1.fcp_mesh, rig1.neutral, raw1) == raw1);
   CHECK(synthesize_face(rig1, *model, angry).points == raw1);
 }
