@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "mien/schema.h"
@@ -33,8 +34,14 @@ constexpr double kPhotoTeethLuma = 0.9;  ///< ... and its mean luma is this much
 constexpr double kPhotoTeethSaturation = 0.75;
 /// Nothing to draw unless the opening grew by more than this (pixels) somewhere.
 constexpr double kMinGrowthPx = 1.0;
-/// The inner lip lines' bow away from the chords (1 = a parabola) and their sampling.
-constexpr double kBow = 0.6;
+/// The inner lip lines' profile from a mouth corner (x = 0) to the lip's middle point
+/// (x = 1): offset = middle's offset * (1 - (1 - x)^kBowPower). Level at the middle (a
+/// rounded lip, not the peak of a diamond) and as full as the bow it replaced: the
+/// curve covers kBowPower / (kBowPower + 1) = 0.6 of the box over its chord.
+constexpr double kBowPower = 1.5;
+/// An opening this tall for its width is still a lens; from kOvalAspect on it is an oval
+/// (a jaw dropped for surprise parts the lips about half as far as the mouth is wide).
+constexpr double kLensAspect = 0.15, kOvalAspect = 0.5;
 constexpr int kLipCurveSegments = 6;  ///< per half lip
 /// Table resolution along the lip line (samples per pixel).
 constexpr double kTableStep = 0.25;
@@ -47,6 +54,9 @@ constexpr std::array<double, 6> kUpperTeethArc = {0.0, 8.5, 15.0, 22.5, 29.5, 36
 constexpr std::array<double, 6> kLowerTeethArc = {0.0, 5.4, 11.3, 18.3, 25.3, 32.3};
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+
+/// 0 (a lens) up to kLensAspect, 1 (an oval) from kOvalAspect on, smooth between.
+double opening_roundness(double aspect) { return detail::smoothstep(kLensAspect, kOvalAspect, aspect); }
 using detail::sample_rgb;
 using detail::smoothstep;
 double luma(const Rgb& c) { return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]; }
@@ -257,10 +267,22 @@ LipOpening inner_lip_opening(const FaceRig& rig, const Shape& points) {
   const double length = glm::distance(left, right);
   const Vec2 along = length > 0 ? (right - left) / length : Vec2{1, 0};
   const Vec2 across{-along.y, along.x};
-  // Each lip's inner edge through its three FCPs, bowed away from the chords: on each
-  // half, offset = middle point's offset * (x + kBow x (1 - x)), x from the end (0) to the
-  // middle (1). Real inner lip lines are curves (a lens when the mouth opens, not a
-  // diamond); a full parabola (kBow = 1) would eat too much of a wide-open lower lip.
+  // Each lip's inner edge through its three FCPs, bowed away from the chords. Real inner
+  // lip lines are curves, level where they cross the midline: a lens while the lips part
+  // a little (pointed at the corners, as in a smile) and an oval once the jaw drops (a
+  // surprised "O"), never the straight-sided diamond of the chords. Along each half, from
+  // the end (u = 0) to the middle point (u = 1), the lens is
+  //   (x, y) = (u, 1 - (1 - u)^kBowPower)      (level at the middle, 0.6 of the box)
+  // and the oval the quarter ellipse (1 - cos(u pi/2), sin(u pi/2)), in units of the
+  // middle point's offsets along and across the chord. The opening's roundness, 0 for
+  // the lens and 1 for the oval, grows with its height over its width (opening_roundness).
+  const double height = std::abs(glm::dot(points[lp.inner_upper] - points[lp.inner_lower], across));
+  const double round = opening_roundness(length > 0 ? height / length : 0.0);
+  auto profile = [round](double u) {
+    const double q = u * std::numbers::pi / 2;
+    return Vec2{(1 - round) * u + round * (1 - std::cos(q)),
+                (1 - round) * (1 - std::pow(1 - u, kBowPower)) + round * std::sin(q)};
+  };
   auto chain = [&](Vec2 middle) {
     const double s_mid = std::clamp(glm::dot(middle - left, along), 0.0, length);
     const double t_mid = glm::dot(middle - left, across);
@@ -268,13 +290,13 @@ LipOpening inner_lip_opening(const FaceRig& rig, const Shape& points) {
     std::vector<Vec2> out;
     out.reserve(2 * kLipCurveSegments + 1);
     for (int k = 0; k < kLipCurveSegments; ++k) {
-      const double x = static_cast<double>(k) / kLipCurveSegments;
-      out.push_back(at(x * s_mid, t_mid * (x + kBow * x * (1 - x))));
+      const Vec2 f = profile(static_cast<double>(k) / kLipCurveSegments);
+      out.push_back(at(f.x * s_mid, f.y * t_mid));
     }
     out.push_back(middle);
     for (int k = kLipCurveSegments - 1; k >= 0; --k) {
-      const double x = static_cast<double>(k) / kLipCurveSegments;
-      out.push_back(at(length - x * (length - s_mid), t_mid * (x + kBow * x * (1 - x))));
+      const Vec2 f = profile(static_cast<double>(k) / kLipCurveSegments);
+      out.push_back(at(length - f.x * (length - s_mid), f.y * t_mid));
     }
     out.front() = left;
     out.back() = right;

@@ -157,6 +157,55 @@ TEST_CASE("mouth interior: the opening runs through the schema's inner lip point
   for (std::size_t i = 0; i < c.upper.size(); ++i) CHECK(glm::distance(c.upper[i], c.lower[i]) < 0.5);
 }
 
+namespace {
+
+/// The opening's area over its bounding box along the inner lip chord: 0.5 for the
+/// chords' diamond, 0.6 for the lens, pi/4 = 0.785 for an ellipse.
+double opening_fullness(const LipOpening& o) {
+  const std::vector<Vec2> p = o.polygon();
+  double twice_area = 0;
+  for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) twice_area += p[j].x * p[i].y - p[i].x * p[j].y;
+  const Vec2 left = o.upper.front(), right = o.upper.back();
+  const Vec2 along = glm::normalize(right - left), across{-along.y, along.x};
+  const double height = std::abs(glm::dot(o.upper[6] - o.lower[6], across));
+  return std::abs(twice_area) / 2 / (glm::distance(left, right) * height);
+}
+
+}  // namespace
+
+TEST_CASE("mouth interior: lips that part a little open a lens, a dropped jaw an oval") {
+  const Shape neutral = test::neutral_face(400, 400);
+  const FaceRig rig = build_face_rig(neutral, 400, 400, {WarpMode::triangles, true, true});
+  const auto aspect = [&](const LipOpening& o) {
+    return glm::distance(o.upper[6], o.lower[6]) / glm::distance(o.upper.front(), o.upper.back());
+  };
+  // A slit (aspect under 0.15): the lens, 0.6 of its box, pointed at the corners.
+  const LipOpening slit = inner_lip_opening(rig, test::open_jaw(neutral, 0.05));
+  REQUIRE(aspect(slit) < 0.15);
+  CHECK(opening_fullness(slit) == doctest::Approx(0.6).epsilon(0.03));
+  // A dropped jaw (aspect over 0.5): the quarter ellipses, pi/4 of the box less what the
+  // 24-sided polygon cuts off (0.776 for a regular one).
+  const LipOpening wide = inner_lip_opening(rig, test::open_jaw(neutral, 0.4));
+  REQUIRE(aspect(wide) > 0.5);
+  CHECK(opening_fullness(wide) == doctest::Approx(0.776).epsilon(0.02));
+  // Level where it crosses the midline: the points either side of the lower lip's middle
+  // lie within 8% of the middle's offset from the chord of it (the lens puts them 6.8%
+  // back towards the chord, the oval 3.4%, the diamond's peak 1/6).
+  for (const LipOpening* o : {&slit, &wide}) {
+    const double middle_offset = glm::distance(o->lower[6], 0.5 * (o->lower.front() + o->lower.back()));
+    CHECK(std::abs(o->lower[5].y - o->lower[6].y) < 0.08 * middle_offset);
+    CHECK(std::abs(o->lower[7].y - o->lower[6].y) < 0.08 * middle_offset);
+  }
+  // Between the two the fullness grows with the opening, without a jump.
+  double last = opening_fullness(slit);
+  for (double f = 0.075; f <= 0.4001; f += 0.025) {
+    const double full = opening_fullness(inner_lip_opening(rig, test::open_jaw(neutral, f)));
+    CHECK(full >= last - 1e-9);
+    CHECK(full - last < 0.05);
+    last = full;
+  }
+}
+
 TEST_CASE("mouth interior: nothing is drawn unless the lips part further than in the photo") {
   const Image photo = test::test_picture(400, 400, 3);
   const Shape neutral = test::neutral_face(400, 400);
