@@ -24,12 +24,24 @@ const char* teach_step_title(int step) {
   return step >= 1 && step <= kTeachSteps ? titles[step - 1] : "?";
 }
 
+namespace {
+
+/// Teach explains the paper's method, so it warps with the paper's triangles whatever
+/// mode Mix is in (its step 6 draws that mesh and its pixel walk).
+SynthesisOptions teach_options() {
+  SynthesisOptions o;
+  o.warp = kPaperWarpMode;
+  return o;
+}
+
+}  // namespace
+
 TeachView::TeachView() = default;
 TeachView::~TeachView() = default;
 
 const FaceRig& TeachView::rig(const TeachInputs& in) {
   if (rig_neutral_ != *in.neutral || rig_w_ != in.photo->width || rig_h_ != in.photo->height || rig_.mesh.vertices.empty()) {
-    rig_ = build_face_rig(*in.neutral, in.photo->width, in.photo->height);
+    rig_ = build_face_rig(*in.neutral, in.photo->width, in.photo->height, teach_options());
     rig_neutral_ = *in.neutral;
     rig_w_ = in.photo->width;
     rig_h_ = in.photo->height;
@@ -44,7 +56,7 @@ const FaceRig& TeachView::texture_rig(const TeachInputs& in) {
       texture_rig_.mesh.vertices.empty()) {
     Shape scaled = *in.neutral;
     for (Vec2& p : scaled) p /= f;
-    texture_rig_ = build_face_rig(scaled, in.texture->width, in.texture->height);  // as LiveWarp does for Mix
+    texture_rig_ = build_face_rig(scaled, in.texture->width, in.texture->height, teach_options());  // as LiveWarp does for Mix
     texture_rig_neutral_ = *in.neutral;
     texture_rig_w_ = in.texture->width;
     texture_rig_h_ = in.texture->height;

@@ -450,8 +450,9 @@ TEST_CASE("eye interior: grey photos, other sizes and schemas, and the switch") 
   // overlay_layer stacks it: the overlay differs from the one without it.
   const ImageLayer on_overlay = overlay_layer(colour, rig, face), off_overlay = overlay_layer(colour, off, face);
   CHECK_FALSE((on_overlay.rgba == off_overlay.rgba && on_overlay.x == off_overlay.x && on_overlay.y == off_overlay.y));
-  // A shape that is not FCP30 has no eyes to open.
+  // A shape that is not FCP30 has no eyes to open (the triangle warp takes any shape;
+  // the smooth warp refuses it).
   const Shape three = {{10, 10}, {50, 10}, {30, 40}};
-  const FaceRig small = build_face_rig(three, 64, 64);
+  const FaceRig small = build_face_rig(three, 64, 64, {WarpMode::triangles});
   CHECK(draw_eye_interior(Image(64, 64, 3, 0), small, deform_face(small, {{10, 10}, {50, 10}, {30, 20}})).empty());
 }

@@ -2,14 +2,14 @@
 """GUI test of the Mix view's warp choice (issue 9: the smooth warp in the app).
 
 Under Xvfb: start `mien` on the bundled face in Mix with surprised = 1 (--exec), take a
-screenshot with the paper's triangle warp, click "smooth", take another, click
-"triangles" again and take a third. Then check, inside the synthesized view:
+screenshot with the smooth warp Mix starts in, click "triangles" (the paper's warp),
+take another, click "smooth" again and take a third. Then check, inside the synthesized view:
   - the smooth warp changed the face (mean difference over the lower face, where the
     triangle warp's creases and its fixed chin are, above 0.5 level) and nothing in the
     image corners (outside the field's support both warps are the identity);
   - the neutral view did not change;
-  - going back to triangles gives the first screenshot back exactly (the choice is a
-    pure function of the state, no residue of the smooth rig).
+  - going back to smooth gives the first screenshot back exactly (the choice is a
+    pure function of the state, no residue of the triangle rig).
 The harness (Xvfb, xdotool, the layout report the clicks are aimed with) is guilib.py.
 """
 import os
@@ -27,16 +27,16 @@ def inner(mien, assets):
         ready = lambda l: (l["texts"]["view"] == "mix" and "synthesized" in l["views"] and "mix.warp.smooth" in l["items"]
                            and l["values"].get("mix.surprised", 0) > 0.99)
         layout = app.wait("the mix view at surprised = 1", ready)
-        if layout["texts"].get("mix.warp") != "triangles":
-            fail("Mix does not start on the triangle warp: " + str(layout["texts"].get("mix.warp")))
-        app.mouse_away()
-        triangles = app.screenshot(os.path.join(work, "triangles.png"))
-        app.click_item("mix.warp.smooth", layout)
-        app.wait("the smooth warp", lambda l: l["texts"].get("mix.warp") == "smooth")
+        if layout["texts"].get("mix.warp") != "smooth":
+            fail("Mix does not start on the smooth warp: " + str(layout["texts"].get("mix.warp")))
         app.mouse_away()
         smooth = app.screenshot(os.path.join(work, "smooth.png"))
         app.click_item("mix.warp.triangles", layout)
-        layout = app.wait("the triangle warp again", lambda l: l["texts"].get("mix.warp") == "triangles")
+        app.wait("the triangle warp", lambda l: l["texts"].get("mix.warp") == "triangles")
+        app.mouse_away()
+        triangles = app.screenshot(os.path.join(work, "triangles.png"))
+        app.click_item("mix.warp.smooth", layout)
+        layout = app.wait("the smooth warp again", lambda l: l["texts"].get("mix.warp") == "smooth")
         app.mouse_away()
         again = app.screenshot(os.path.join(work, "again.png"))
         app.quit("ctrl+q")
@@ -63,10 +63,10 @@ def inner(mien, assets):
         if crop(triangles, r) != crop(smooth, r):
             fail("the neutral view changed with the warp choice")
     whole = guilib.view_rect(synth, 0, 0, iw, ih)
-    if crop(triangles, whole) != crop(again, whole):
-        fail("back to triangles, the synthesized view differs from the first triangle warp (mean %.3f)"
-             % guilib.mean_abs_diff(crop(triangles, whole), crop(again, whole)))
-    print("corners unchanged, neutral unchanged, triangles again identical")
+    if crop(smooth, whole) != crop(again, whole):
+        fail("back to smooth, the synthesized view differs from the first smooth warp (mean %.3f)"
+             % guilib.mean_abs_diff(crop(smooth, whole), crop(again, whole)))
+    print("corners unchanged, neutral unchanged, smooth again identical")
 
 
 if __name__ == "__main__":

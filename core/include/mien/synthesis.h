@@ -44,17 +44,16 @@ enum class WarpMode {
 std::string_view warp_mode_name(WarpMode mode);
 /// DataError listing the valid names for anything else.
 WarpMode parse_warp_mode(std::string_view name);
-/// The mode front ends start in: still the paper's triangle warp. The smooth warp looks
-/// better on the faces compared (docs/figures/warp_triangles_vs_smooth.png: no creases
-/// along the triangle mesh's edges, the chin follows a dropping jaw) and the mouth
-/// interior now holds its bar in it on all 69 London faces (at most 13.5% of an opened
-/// mouth in the lips' colour at jaw 0.12, 16.4% at 0.3, against 20%:
-/// tests/core/test_mouth_interior.cpp, both modes). It is not the default yet because
-/// (a) the observer tables of docs/evaluation.md section 7 were measured with triangles,
-/// and smooth was not measured with the final prototypes; (b) Teach's step 6 explains
-/// the paper's triangle mesh and would draw the dense one under that text; (c) the GUI
-/// tests that start Mix expect triangles. One option away: --warp smooth, Mix's radio button.
-inline constexpr WarpMode kDefaultWarpMode = WarpMode::triangles;
+/// The mode front ends start in: the smooth warp. The paper's triangle warp bends every
+/// lip and brow line at the FCPs and creases the skin along its mesh edges: a sad + angry
+/// mouth became a chevron, a raised upper lip a tent, and the chin showed the edges from
+/// the mouth corners. The smooth field keeps those lines curved and the skin uncreased
+/// (docs/figures/warp_triangles_vs_smooth.png), and the observers read it at least as
+/// well (docs/evaluation.md section 7). The triangle warp stays one option away
+/// (--warp triangles, Mix's radio button) and is what Teach shows: it is the paper's.
+inline constexpr WarpMode kDefaultWarpMode = WarpMode::smooth;
+/// The paper's mode, for the views that explain the paper (Teach) and the tests of it.
+inline constexpr WarpMode kPaperWarpMode = WarpMode::triangles;
 
 struct SynthesisOptions {
   WarpMode warp = kDefaultWarpMode;
