@@ -197,13 +197,15 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // and kept where the fold limiter leaves a typical face alone and the texture's ink
   // still grows along every slider (assets/training/README.md). Sixth round: angry's
   // frown 1.2 -> 1.8 AU4, which the fold limiter had held on London 021 (the brows onto
-  // the lids) until the brow floor (brow_floor.h) stopped the brows above the lids.
+  // the lids) until the brow floor (brow_floor.h) stopped the brows above the lids;
+  // disgust's eyes narrowed a little more (0.5 AU7: the lower lids pushed up with the
+  // cheeks, as in posed disgust, on top of AU9's own lift).
   static const std::vector<AuthoredEmotion> e = {
       {1, {{1, 2.52}, {4, 0.98}, {15, 2.24}, {17, 1.4}, {41, 1.82}}},
       {2, {{4, 1.8}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
       {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.3}, {20, 2.08}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.4}}},
-      {5, {{9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},
+      {5, {{7, 0.5}, {9, 1.8}, {10, 1.8}, {15, 0.6}, {17, 0.6}}},
   };
   static const std::vector<AuthoredEmotion> used = with_overrides(e);
   return used;
