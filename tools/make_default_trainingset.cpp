@@ -189,7 +189,7 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // jaw opened about half as wide as it goes), now that the jaw limiter (jaw_limit.h)
   // keeps fear + surprised's summed jaw under a jaw's reach (fear without AU7 read better
   // to both recognisers but fails the eye interior's test on London 143; README). Sixth
-  // round: sad as a whole 1.4 times and fear's mouth (AU15, AU20) 1.3 times what they were: every
+  // round: sad as a whole and fear's mouth (AU15, AU20) 1.3 times what they were: every
   // limiter and plausibility test still passes, and both recognisers read both better
   // (a downcast gaze in the eye layer, glabellar lines for AU1+4 and a deeper mentolabial
   // crease were tried first and read worse; README). Intensities
@@ -201,7 +201,7 @@ const std::vector<AuthoredEmotion>& authored_emotions() {
   // disgust's eyes narrowed a little more (0.5 AU7: the lower lids pushed up with the
   // cheeks, as in posed disgust, on top of AU9's own lift).
   static const std::vector<AuthoredEmotion> e = {
-      {1, {{1, 2.52}, {4, 0.98}, {15, 2.24}, {17, 1.4}, {41, 1.82}}},
+      {1, {{1, 2.34}, {4, 0.91}, {15, 2.08}, {17, 1.3}, {41, 1.69}}},
       {2, {{4, 1.8}, {5, 0.3}, {7, 1.2}, {9, 0.3}, {15, 1.0}, {17, 0.6}, {23, 1.2}}},
       {3, {{1, 1.8}, {2, 0.2}, {4, 1.1}, {5, 1.5}, {7, 0.3}, {15, 1.3}, {20, 2.08}, {26, 0.5}}},
       {4, {{1, 1.2}, {2, 1.2}, {5, 1.2}, {26, 1.4}}},
