@@ -155,6 +155,13 @@ void App::register_commands() {
       state.messages.error(std::string("mix.set: ") + e.what());
     }
   });
+  add("mix.warp", "Warp (triangles | smooth)", {}, [this](const std::string& arg) {
+    try {
+      state.mix.warp = parse_warp_mode(arg);  // the CLI's --warp names
+    } catch (const Error& e) {
+      state.messages.error(std::string("mix.warp: ") + e.what());
+    }
+  });
   for (const Preset& p : figure2_presets())
     add("mix.preset." + p.id, p.label, {}, [this, p](const std::string&) {
       record("preset " + p.label);

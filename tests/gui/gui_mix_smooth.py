@@ -68,6 +68,17 @@ def inner(mien, assets):
              % guilib.mean_abs_diff(crop(smooth, whole), crop(again, whole)))
     print("corners unchanged, neutral unchanged, smooth again identical")
 
+    # The script command picks the warp by the CLI's names; a wrong one is a message.
+    args = [face, "--view", "mix", "--no-autosave-prompt", "--exec", "mix.warp triangles; mix.warp bilinear"]
+    with guilib.GuiApp(mien, args, work, env=guilib.app_env(work, assets), window_name="london_011") as app:
+        layout = app.wait("mix.warp bilinear's message", lambda l: "mix.warp" in l["texts"].get("status", ""))
+        if layout["texts"].get("mix.warp") != "triangles":
+            fail("mix.warp triangles left the warp at " + str(layout["texts"].get("mix.warp")))
+        if "triangles or smooth" not in layout["texts"]["status"]:
+            fail("mix.warp bilinear says %r" % layout["texts"]["status"])
+        print("mix.warp triangles: %s; mix.warp bilinear: %s" % (layout["texts"]["mix.warp"], layout["texts"]["status"]))
+        app.kill()  # the message's "Problem" box holds the keys; nothing here is unsaved
+
 
 if __name__ == "__main__":
     guilib.main(__file__, inner)

@@ -49,7 +49,7 @@ shot train "$L/001_neutral.jpg" --exec "wait 3; train.new;
 shot mix --view mix --exec "wait 3; mix.preset.happy; view.points; wait 3;
   app.screenshot $OUT/mix.png; wait 2; file.quit-discard"
 
-shot mix-mesh --view mix --exec "wait 3; mix.preset.surprised; view.mesh; wait 3;
+shot mix-mesh --view mix --exec "wait 3; mix.warp triangles; mix.preset.surprised; view.mesh; wait 3;
   app.screenshot $OUT/mix-mesh.png; wait 2; file.quit-discard"
 
 shot teach --view teach --exec "wait 3; model.load $MIEN_ASSETS/models/rbn1.json; mix.set happy=0.8; teach.step 3; wait 3;
