@@ -6,6 +6,7 @@
 
 #include "mien/face_frame.h"
 #include "mien/schema.h"
+#include "soft_limit.h"
 
 namespace mien {
 
@@ -41,9 +42,7 @@ double clearance_in(const FaceFrame& frame, const Shape& neutral, const Shape& p
 }  // namespace
 
 double limited_brow_clearance(double clearance, double knee, double floor) {
-  if (clearance >= knee) return clearance;
-  const double room = knee - floor;
-  return floor + room * std::exp((clearance - knee) / room);
+  return detail::soft_limit(clearance, knee, floor);
 }
 
 double brow_clearance(const Shape& neutral, const Shape& points, int i) {

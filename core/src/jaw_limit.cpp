@@ -6,6 +6,7 @@
 
 #include "mien/face_frame.h"
 #include "mien/schema.h"
+#include "soft_limit.h"
 
 namespace mien {
 
@@ -16,11 +17,7 @@ constexpr std::size_t kLowerLipMid = 24;
 constexpr std::size_t kLowerLip[] = {23, 24, 25, 29};
 }  // namespace
 
-double limited_jaw_drop(double d) {
-  if (d <= kJawKnee) return d;
-  const double room = kMaxJawDrop - kJawKnee;
-  return kJawKnee + room * -std::expm1(-(d - kJawKnee) / room);
-}
+double limited_jaw_drop(double d) { return detail::soft_limit(d, kJawKnee, kMaxJawDrop); }
 
 double jaw_drop(const Shape& neutral, const Shape& points) {
   const FaceFrame frame = FaceFrame::of(neutral);
