@@ -18,6 +18,18 @@ set(MIEN_TEST_DEFINES
 add_library(mien_test_main STATIC test_main.cpp)
 target_link_libraries(mien_test_main PUBLIC doctest::doctest)
 
+# doctest_discover_tests reads the case names as a CMake list, so a name with ';' is cut
+# there and its ctest entry selects no case at all and passes: 31 cases ran under ctest
+# that way without running (one had failed unseen). Refuse such names here.
+file(GLOB_RECURSE ALL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${ALL_TEST_SOURCES})
+  file(STRINGS ${source} semicolon_cases REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(semicolon_cases)
+    message(FATAL_ERROR "${source}: a TEST_CASE name contains ';', which doctest_discover_tests cuts "
+                        "(ctest would run nothing for it); use ',' instead")
+  endif()
+endforeach()
+
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(mien_core_tests ${CORE_TEST_SOURCES})
 target_include_directories(mien_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -167,7 +167,7 @@ TEST_CASE("App: files it cannot open or points that do not fit the photo are err
   CHECK_FALSE(app.state.undo.can_undo());
 }
 
-TEST_CASE("App: shortcuts are declared once; menus print them and keys run them") {
+TEST_CASE("App: shortcuts are declared once, menus print them and keys run them") {
   IsolatedConfig config;
   App app(options());
   CHECK(app.commands.find("file.save")->shortcut_text() == "Ctrl+S");
@@ -222,7 +222,7 @@ TEST_CASE("App: one slider drag is one undo step, and the state is copied when i
   CHECK(app.state.edit.mix[0] == 0.9);
 }
 
-TEST_CASE("App: quitting with unsaved work asks first; an --exec script runs after the first frames") {
+TEST_CASE("App: quitting with unsaved work asks first, an --exec script runs after the first frames") {
   IsolatedConfig config;
   AppOptions o = options();
   o.exec = "mix.preset.happy; wait 2; mix.reset; file.quit";
@@ -266,7 +266,7 @@ TEST_CASE("App: unknown or disabled commands in a script are reported") {
   CHECK(app.state.messages.pending_error.find("'file.export-pts'") != std::string::npos);
 }
 
-TEST_CASE("App: every completed edit is in the face's journal; a new App offers it, restores it, a save compacts it") {
+TEST_CASE("App: every completed edit is in the face's journal, a new App offers it, restores it, a save compacts it") {
   IsolatedConfig config;
   const fs::path photo = copied_photo("app-journal");
   const fs::path journal = photo.parent_path() / "face.fcp.journal";

@@ -55,7 +55,7 @@ std::vector<std::string> three_photos(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("App queue: several photos are a queue; stepping saves the face left, states and counter follow") {
+TEST_CASE("App queue: several photos are a queue, stepping saves the face left, states and counter follow") {
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-queue-step");
   App app(queue_options(three_photos(dir)));
@@ -122,7 +122,7 @@ TEST_CASE("App queue: in a read-only folder the face left is saved in the state 
   fs::permissions(dir, fs::perms::owner_write, fs::perm_options::add);
 }
 
-TEST_CASE("App queue: a folder on the command line; batch export as pts, csv (read back by FaceSet) and a set") {
+TEST_CASE("App queue: a folder on the command line, batch export as pts, csv (read back by FaceSet) and a set") {
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-queue-export");
   three_photos(dir);
@@ -243,7 +243,7 @@ bool poll_until(App& app, Done done) {
 
 }  // namespace
 
-TEST_CASE("App: a large JPEG is open on its 1/4 preview at once; points placed on it stay when the photo arrives") {
+TEST_CASE("App: a large JPEG is open on its 1/4 preview at once, points placed on it stay when the photo arrives") {
   IsolatedDirs dirs;
   const fs::path dir = mien::test::temp_dir("app-large-jpeg");
   const fs::path photo = write_big_jpeg(dir, "big.jpg");

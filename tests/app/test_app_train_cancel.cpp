@@ -50,7 +50,7 @@ void start_rbn1(App& app) {
 
 }  // namespace
 
-TEST_CASE("App: Cancel during a training keeps the old model and applies nothing; left to run, it replaces it") {
+TEST_CASE("App: Cancel during a training keeps the old model and applies nothing, left to run, it replaces it") {
   mien::test::IsolatedConfig config;
   const fs::path dir = mien::test::temp_dir("app-train-cancel");
   App app(headless());

@@ -99,7 +99,7 @@ TEST_CASE("App: three London smiles labelled happy=1 train on the panel's defaul
   app.state.messages.pending_error.clear();
 }
 
-TEST_CASE("App: quitting with an unsaved trained model asks; the bundled model is one command away") {
+TEST_CASE("App: quitting with an unsaved trained model asks, the bundled model is one command away") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   IsolatedConfig config;
@@ -242,7 +242,7 @@ TEST_CASE("App: the status statistics count the points as they are placed") {
   CHECK(status_statistics(app).rfind("frame ", 0) == 0);
 }
 
-TEST_CASE("SidePanelLayout: the panel never takes more than 40% of the window; collapsed it takes nothing") {
+TEST_CASE("SidePanelLayout: the panel never takes more than 40% of the window, collapsed it takes nothing") {
   SidePanelLayout side;
   CHECK(side.effective_width(1280) == 350.0f);
   CHECK(side.effective_width(640) == doctest::Approx(256.0f));

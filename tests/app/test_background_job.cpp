@@ -70,7 +70,7 @@ TEST_CASE("BackgroundJob: Cancel stops the worker and nothing it made is applied
   CHECK(second);
 }
 
-TEST_CASE("BackgroundJob: a worker's exception fails the job with its message; destroying a running job cancels it") {
+TEST_CASE("BackgroundJob: a worker's exception fails the job with its message, destroying a running job cancels it") {
   BackgroundJob job;
   REQUIRE(job.start("bad", [](JobControl&) -> JobApply { throw std::runtime_error("photo.jpg: truncated JPEG"); }));
   std::optional<JobOutcome> out = job.wait();

@@ -6,7 +6,7 @@
 
 using mien::gui::ClickCounter;
 
-TEST_CASE("ClickCounter: two presses polled in one slow frame are a double click; far apart in time or place, not") {
+TEST_CASE("ClickCounter: two presses polled in one slow frame are a double click, far apart in time or place, not") {
   ClickCounter c;
   c.press(10.000, 100, 100);
   CHECK_FALSE(c.take_double_click());  // one press

@@ -67,7 +67,7 @@ TEST_CASE("FaceQueue: an empty or missing folder is a FileError naming it") {
   CHECK_THROWS_WITH_AS(FaceQueue::from_folder(dir / "nope", Schema::fcp30()), doctest::Contains("nope"), FileError);
 }
 
-TEST_CASE("FaceQueue: next / previous stop at the ends; next unfinished wraps") {
+TEST_CASE("FaceQueue: next / previous stop at the ends, next unfinished wraps") {
   const fs::path dir = mien::test::temp_dir("queue-step");
   std::vector<fs::path> photos;
   for (const char* name : {"1.jpg", "2.jpg", "3.jpg", "2.jpg"}) photos.push_back(dir / name);
@@ -88,7 +88,7 @@ TEST_CASE("FaceQueue: next / previous stop at the ends; next unfinished wraps") 
   CHECK_FALSE(q.next_unfinished());
 }
 
-TEST_CASE("FaceQueue: auto-placed until seen, done, reviewed; edits move a face between states") {
+TEST_CASE("FaceQueue: auto-placed until seen, done, reviewed, edits move a face between states") {
   const fs::path dir = mien::test::temp_dir("queue-states");
   FaceQueue q = FaceQueue::from_photos({dir / "a.jpg", dir / "b.jpg"}, Schema::fcp30());
   q.mark_auto_placed(0, 30);

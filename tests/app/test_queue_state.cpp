@@ -79,7 +79,7 @@ TEST_CASE("Queue states: auto-placed and reviewed come back in a new queue over 
   CHECK(again.counter_text() == "2 of 4 done");  // reviewed counts, auto-placed does not
 }
 
-TEST_CASE("Queue states: a state recorded for other points is not applied; a damaged file is none") {
+TEST_CASE("Queue states: a state recorded for other points is not applied, a damaged file is none") {
   IsolatedState iso;
   const fs::path dir = folder_of_faces("queue-state-stale");
   {
@@ -101,7 +101,7 @@ TEST_CASE("Queue states: a state recorded for other points is not applied; a dam
   CHECK(damaged.item(0).state == FaceState::done);
 }
 
-TEST_CASE("Queue states: a queue of some of a folder's photos keeps the others' records; nothing to keep, no file") {
+TEST_CASE("Queue states: a queue of some of a folder's photos keeps the others' records, nothing to keep, no file") {
   IsolatedState iso;
   const fs::path dir = folder_of_faces("queue-state-share");
   {
@@ -149,7 +149,7 @@ TEST_CASE("App queue: a face marked reviewed is reviewed again after a restart")
   CHECK(std::any_of(log.begin(), log.end(), [](const std::string& m) { return m.find("(1 auto-placed or reviewed, as left)") != std::string::npos; }));
 }
 
-TEST_CASE("App: quitting with three unsaved documents asks once; Save all asks for each file in turn, then quits") {
+TEST_CASE("App: quitting with three unsaved documents asks once, Save all asks for each file in turn, then quits") {
   IsolatedState iso;
   const fs::path dir = mien::test::temp_dir("quit-save-all");
   fs::copy_file(asset_path(kDefaultFace), dir / "face.jpg");

@@ -77,7 +77,7 @@ TEST_CASE("annotation: mien JSON keeps the image and partial annotations") {
   CHECK(mien::read_annotation(dir / "full.pts").points == a.points);
 }
 
-TEST_CASE("annotation: .pts centres pixels at integers; we convert by 0.5 once") {
+TEST_CASE("annotation: .pts centres pixels at integers, we convert by 0.5 once") {
   const auto dir = mien::test::temp_dir("annotation-pts");
   std::vector<std::string> lines(30, "10 20");
   lines[1] = "0 0";

@@ -37,7 +37,7 @@ TEST_CASE("brow floor: the curve is the identity to the knee, then bends smoothl
   CHECK(limited_brow_clearance(0.1, 0.2, 0.1) == doctest::Approx(0.1 + 0.1 * std::exp(-1.0)));
 }
 
-TEST_CASE("brow floor: on every London face the frown stops above the lids, vertically only; the rest is the model's") {
+TEST_CASE("brow floor: on every London face the frown stops above the lids, vertically only, the rest is the model's") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   const FaceSet set = FaceSet::load(*data / "london");

@@ -81,7 +81,7 @@ TEST_CASE("brow limit: sad + angry and angry + fear keep 45% of the brows' gap o
   CHECK(held == 2 * faces);
 }
 
-TEST_CASE("brow limit: a single emotion is held only where it would pinch; every smile comes back bit for bit") {
+TEST_CASE("brow limit: a single emotion is held only where it would pinch, every smile comes back bit for bit") {
   auto data = MIEN_REQUIRE_SHARED_DATA();
   if (!data) return;
   const FaceSet set = FaceSet::load(*data / "london");
@@ -145,7 +145,7 @@ TEST_CASE("brow limit: on the bundled default face every single emotion but angr
   CHECK(angry_held < 40);
 }
 
-TEST_CASE("brow limit: along a slider the gap shrinks, then holds; the bundled face through synthesize_face") {
+TEST_CASE("brow limit: along a slider the gap shrinks, then holds, the bundled face through synthesize_face") {
   const Annotation a = read_annotation(test::assets() / kDefaultFacePoints);
   const auto model = load_model(test::assets() / "models" / "additive.json");
   const Shape& neutral = a.points;

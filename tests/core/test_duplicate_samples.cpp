@@ -55,7 +55,7 @@ TEST_CASE("duplicate samples: groups of two or more at one emotion vector, neutr
   CHECK(merged[4].source == "d.json");
 }
 
-TEST_CASE("duplicate samples: three photos alone read as photos; sizes that differ are a DataError") {
+TEST_CASE("duplicate samples: three photos alone read as photos, sizes that differ are a DataError") {
   const std::vector<TrainingSample> s = {sample(happy(1), {1}, "x"), sample(happy(1), {2}, "y"),
                                          sample(happy(1), {3}, "z")};
   const auto groups = mien::find_duplicate_samples(s);

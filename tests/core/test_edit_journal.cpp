@@ -223,7 +223,7 @@ TEST_CASE("edit journal: it compacts itself after kCompactAfterEdits edits") {
   CHECK(r->edits == journal.edits());
 }
 
-TEST_CASE("edit journal: a file that is not a journal is refused naming the file; no file is nullopt") {
+TEST_CASE("edit journal: a file that is not a journal is refused naming the file, no file is nullopt") {
   TempDir dir;
   CHECK_FALSE(mien::replay_journal(dir.path / "none.journal"));
   const fs::path other = dir.path / "x.journal";

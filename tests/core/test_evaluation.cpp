@@ -146,7 +146,7 @@ TEST_CASE("assign_folds_by_subject: every subject in exactly one fold, balanced,
   CHECK_THROWS_AS(mien::assign_folds_by_subject(pairs, 12), mien::DataError);
 }
 
-TEST_CASE("paper predictor: exact when everyone smiles alike, whatever the photos; none = the smile itself") {
+TEST_CASE("paper predictor: exact when everyone smiles alike, whatever the photos, none = the smile itself") {
   const auto pairs = population({1, 1, 1, 1, 1, 1});
   const auto rs = mien::evaluate_cross_validation(
       pairs, {mien::none_predictor(), mien::paper_predictor(), mien::paper_no_standardize_predictor(),

@@ -153,7 +153,7 @@ TEST_CASE("face frame: similarity transforms leave normalized coordinates unchan
   }
 }
 
-TEST_CASE("face frame: displacements are frame-free; applying one commutes with a similarity") {
+TEST_CASE("face frame: displacements are frame-free, applying one commutes with a similarity") {
   std::mt19937 rng(2024);
   std::normal_distribution<double> small(0.0, 0.05);
   for (int trial = 0; trial < 100; ++trial) {
@@ -179,7 +179,7 @@ TEST_CASE("face frame: displacements are frame-free; applying one commutes with 
   }
 }
 
-TEST_CASE("face frame: a zero displacement gives back the neutral face; flatten/unflatten invert") {
+TEST_CASE("face frame: a zero displacement gives back the neutral face, flatten/unflatten invert") {
   std::mt19937 rng(5);
   const Shape neutral = Similarity{deg(33), 2.5, {40, -10}}(random_face(rng));
   CHECK(max_distance(mien::apply_normalized_displacement(neutral, std::vector<double>(60, 0.0)), neutral) < 1e-9);

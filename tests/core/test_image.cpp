@@ -197,7 +197,7 @@ TEST_CASE("image: a header claiming 100000 x 100000 pixels is refused before dec
   CHECK_THROWS_WITH_AS(mien::load_image(dir / "huge.jpg"), doctest::Contains("claims 60000 x 60000"), mien::FileError);
 }
 
-TEST_CASE("image: save_png is atomic; a failed save leaves the last good file") {
+TEST_CASE("image: save_png is atomic, a failed save leaves the last good file") {
   const auto dir = mien::test::temp_dir("image-atomic");
   const Image first = random_image(8, 8, 3, 1);
   mien::save_png(dir / "out.png", first);

@@ -101,7 +101,7 @@ TEST_CASE("jaw limit: every single emotion over the range comes back bit for bit
   CHECK(unchanged == results);
 }
 
-TEST_CASE("jaw limit: along a slider the jaw opens steadily; synthesize_face applies it") {
+TEST_CASE("jaw limit: along a slider the jaw opens steadily, synthesize_face applies it") {
   const Annotation a = read_annotation(test::assets() / kDefaultFacePoints);
   const auto model = load_model(test::assets() / "models" / "additive.json");
   const Shape& n = a.points;
@@ -121,11 +121,16 @@ TEST_CASE("jaw limit: along a slider the jaw opens steadily; synthesize_face app
     previous = d;
   }
   CHECK(engaged);
-  const FaceRig rig = build_face_rig(n, 675, 675);
+  // synthesize_face applies it: on the triangle warp, whose fold limiter leaves this face's
+  // mouth alone, exactly; on the smooth warp never more open (its fold limiter over the
+  // paper's FCP mesh may hold fear's stretched mouth back further).
   const EmotionVector v = named("fear", 1, "surprised", 1);
-  const double raw = jaw_drop(rig.neutral, model->synthesize(rig.neutral, v));
-  CHECK(jaw_drop(rig.neutral, synthesize_face(rig, *model, v).points) ==
+  const FaceRig triangles = build_face_rig(n, 675, 675, {WarpMode::triangles});
+  const double raw = jaw_drop(triangles.neutral, model->synthesize(triangles.neutral, v));
+  CHECK(jaw_drop(triangles.neutral, synthesize_face(triangles, *model, v).points) ==
         doctest::Approx(limited_jaw_drop(raw)).epsilon(1e-9));
+  const FaceRig smooth = build_face_rig(n, 675, 675, {WarpMode::smooth});
+  CHECK(jaw_drop(smooth.neutral, synthesize_face(smooth, *model, v).points) <= limited_jaw_drop(raw) + 1e-9);
   // Shapes other than FCP30 are left alone.
   const Shape three = {{0, 0}, {1, 0}, {0, 1}};
   const Shape moved = {{0, 0}, {1, 0}, {0, 3}};

@@ -205,7 +205,7 @@ TEST_CASE("smooth warp: anchors, everything outside the support and the image bo
       for (int c = 0; c < 3; ++c) CHECK(out.at(x, y, c) == photo.at(x, y, c));
 }
 
-TEST_CASE("smooth warp: the lips part as the inner lips do; a closed pair on either side of the slit stays apart") {
+TEST_CASE("smooth warp: the lips part as the inner lips do, a closed pair on either side of the slit stays apart") {
   const int size = 600;
   const Shape neutral = test::neutral_face(size, size);  // inner lips 0.2 px apart: closed
   const FaceRig rig = build_face_rig(neutral, size, size, {WarpMode::smooth, true});

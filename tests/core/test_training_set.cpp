@@ -58,7 +58,7 @@ mien::TrainingSet example_set() {
 
 }  // namespace
 
-TEST_CASE("training set: write then read gives the same set; annotations land beside it") {
+TEST_CASE("training set: write then read gives the same set, annotations land beside it") {
   const auto dir = mien::test::temp_dir("trainingset-roundtrip");
   const mien::TrainingSet set = example_set();
   mien::write_training_set(dir / "set.json", set);

@@ -110,7 +110,7 @@ TEST_CASE("GL layer: blended over the image like composite_layer, within 1 level
   }
 }
 
-TEST_CASE("GL layer: an empty layer draws nothing; the renderer forgets a layer with a new source") {
+TEST_CASE("GL layer: an empty layer draws nothing, the renderer forgets a layer with a new source") {
   test::context();
   const Image source = test::synthetic_image(80, 60, 3, 5);
   const std::vector<Vec2> vertices = {{0, 0}, {80, 0}, {80, 60}, {0, 60}};

@@ -42,7 +42,7 @@ glm::ivec4 pixel(const Image& canvas, int x, int y) {
   return {canvas.at(x, y, 0), canvas.at(x, y, 1), canvas.at(x, y, 2), canvas.at(x, y, 3)};
 }
 
-TEST_CASE("draw_result: 1:1 into a canvas reproduces the warp; zoomed 2x each pixel is a 2x2 block") {
+TEST_CASE("draw_result: 1:1 into a canvas reproduces the warp, zoomed 2x each pixel is a 2x2 block") {
   test::context();
   const int w = 37, h = 23;
   Image source = test::synthetic_image(w, h, 3, 5);
